@@ -21,9 +21,9 @@
 // the particle is degenerate and check() ends the run unstable. Nothing divides by a
 // singular matrix, so no NaN is ever produced silently.
 //
-// The pair flux is evaluated with the lower particle index as the left state, so the driver's
-// two gathers (i, j) and (j, i) compute bit-identical fluxes, applied with opposite signs:
-// mass, momentum and energy are conserved to round-off.
+// The driver computes each pair's flux once (the lower index as the left state) and applies
+// it with opposite signs to both particles: mass, momentum and energy are conserved to
+// round-off.
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -217,17 +217,22 @@ struct Scheme {
     f.v_half[i] = p.v[i] - (half_dt / f.W[i][0]) * f.grad[i].row(Dim + 1).transpose();
   }
 
-  /// The face flux of the pair, evaluated with the lower index as the left state so that both
-  /// gathers compute the same bits; i gains what the lower particle loses or the reverse.
-  void force_pair(ForceSum& s, const P& p, const Pair& pr) const {
-    const bool i_low = pr.i < pr.j;
-    const std::size_t a = i_low ? pr.i : pr.j, b = i_low ? pr.j : pr.i;
-    const Vec<Dim> dx = i_low ? pr.dx : Vec<Dim>(-pr.dx);  // x_a - x_b
-    const Side side_a{a, i_low ? pr.W_i : pr.W_j, i_low ? pr.dW_i : pr.dW_j};
-    const Side side_b{b, i_low ? pr.W_j : pr.W_i, i_low ? pr.dW_j : pr.dW_i};
-    const Flux f = face_flux(p, side_a, side_b, dx, pr.r);
+  /// The face flux of the pair (i, j), i < j: what i loses to j per unit time.
+  struct Flux {
+    double mass = 0;
+    Vec<Dim> momentum = Vec<Dim>::Zero();
+    double energy = 0;
+    bool bad = false;
+  };
+  using ForceTerm = Flux;
+
+  Flux force_term(const P& p, const Pair& pr) const {
+    return face_flux(p, Side{pr.i, pr.W_i, pr.dW_i}, Side{pr.j, pr.W_j, pr.dW_j}, pr.dx, pr.r);
+  }
+
+  void add_force(ForceSum& s, const P&, std::size_t, std::size_t, const Flux& f, bool lower) const {
+    const double sign = lower ? -1.0 : 1.0;  // the lower particle loses F . A
     s.bad = s.bad || f.bad;
-    const double sign = i_low ? -1.0 : 1.0;  // a loses F . A_ab
     s.mass += sign * f.mass;
     s.momentum += sign * f.momentum;
     s.energy += sign * f.energy;
@@ -309,12 +314,6 @@ struct Scheme {
   struct Side {
     std::size_t k;
     double W, dW;  ///< W(r, h_k), dW/dr(r, h_k)
-  };
-  struct Flux {
-    double mass = 0;
-    Vec<Dim> momentum = Vec<Dim>::Zero();
-    double energy = 0;
-    bool bad = false;
   };
 
   /// V^(1/D): the mean spacing of particles of volume V.

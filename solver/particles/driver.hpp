@@ -11,7 +11,10 @@
 // OpenMP threads. Pass neighbourhoods:
 //   density and gradient passes: the j with r_ij < H_i (self included, r = 0);
 //   force pass: the j != i with r_ij < max(H_i, H_j) (symmetric, so pair terms can be
-//   antisymmetric and conserve momentum to round-off).
+//   antisymmetric and conserve momentum to round-off). Each pair's term is computed once,
+//   by its lower index, into a buffer; then every particle gathers its terms in ascending j
+//   (SWIFT's symmetric pair interaction, kept deterministic: the sums are those of each
+//   particle computing all its pairs itself).
 // Verlet lists: the grid search lists every j with r_ij < max(R_i, R_j), R = (1 + skin) H,
 // and later steps reuse them while they provably hold every pass neighbourhood (the supports
 // grown by twice the largest displacement since the search stay inside R). Each step then
@@ -27,8 +30,10 @@
 #include <cstdint>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "solver/error.hpp"
@@ -57,7 +62,10 @@ struct Pair {
 
 /// The phases of a particle scheme (SWIFT's hydro.h / hydro_iact.h, checked by the compiler).
 /// `Sum` types are per-particle accumulators that the driver value-initialises, hands to the
-/// pair function of each neighbour and then to the matching end function. `check` returns an
+/// pair function of each neighbour and then to the matching end function. The force pass is
+/// symmetric: `force_term` computes the pair's term once, for the pair (i, j) with i < j, and
+/// `add_force(sum, p, k, other, term, lower)` adds it to particle k's sum (`lower`: k is the
+/// pair's i). `check` returns an
 /// empty view for a physical particle, else what is wrong (the driver adds where and raises
 /// NumericalFailure). `time_step` is the particle's largest stable step.
 template <class S, int Dim>
@@ -72,7 +80,8 @@ concept Scheme = FieldBlock<typename S::Fields> &&
   s.density_pair(ds, cp, pair);
   s.end_density(p, i, ds);
   s.prepare_force(p, i);
-  s.force_pair(fs, cp, pair);
+  { s.force_term(cp, pair) } -> std::same_as<typename S::ForceTerm>;
+  s.add_force(fs, cp, i, i, std::declval<const typename S::ForceTerm&>(), true);
   s.end_force(p, i, fs);
   s.kick(p, i, dt);
   s.drift(p, i, dt);
@@ -258,36 +267,50 @@ requires(K::dimension == Dim) class Driver {
       inv_H_[i] = 1 / (K::Gamma * p.h[i]);
       norm_[i] = K::C * kernels::detail::ipow<Dim>(inv_H_[i]);  // W = norm w(q)
     }
-    std::vector<long long> pairs(real_);
-    // A NumericalFailure of a pair (a Riemann solver that does not converge) names particle i.
+    // Each pair's term once, by its lower index (ghosts come after the real particles); a
+    // NumericalFailure of a pair (a Riemann solver that does not converge) names that particle.
+    terms_.resize(pass_.index.size());
 #pragma omp parallel for schedule(static) num_threads(options_.threads)
     for (long ii = 0; ii < n; ++ii)
       error.guard(ii, [&] {
         const auto i = static_cast<std::size_t>(ii);
         try {
-          typename S::ForceSum sum{};
           const double inv_Hi = inv_H_[i], norm_i = norm_[i];
-          long long count = 0;
-          for (std::uint32_t j : pass_.of(i)) {
+          for (std::size_t k = pass_.offset[i]; k < pass_.offset[i + 1]; ++k) {
+            const std::uint32_t j = pass_.index[k];
+            if (j <= i) continue;
             Pair<Dim> pr;
-            if (j == i || !in_reach(p, i, j, std::max(H2_[i], H2_[j]), pr)) continue;
-            ++count;
+            in_reach(p, i, j, std::numeric_limits<double>::infinity(), pr);
             const double inv_Hj = inv_H_[j], norm_j = norm_[j];
             const double qi = pr.r * inv_Hi, qj = pr.r * inv_Hj;
             pr.W_i = norm_i * K::w(qi);
             pr.dW_i = norm_i * inv_Hi * K::dw_dq(qi);
             pr.W_j = norm_j * K::w(qj);
             pr.dW_j = norm_j * inv_Hj * K::dw_dq(qj);
-            s.force_pair(sum, p, pr);
+            terms_[k] = s.force_term(p, pr);
           }
-          s.end_force(p, i, sum);
-          pairs[i] = count;
         } catch (const NumericalFailure& e) {
           throw NumericalFailure(std::string(e.what()) + " at " + where(p, i));
         }
       });
     error.rethrow();
-    for (long long c : pairs) force_pairs_ += c;
+    // Every particle gathers its terms in ascending j: the term of (j, i), j < i, sits at
+    // j's entry for i.
+#pragma omp parallel for schedule(static) num_threads(options_.threads)
+    for (long ii = 0; ii < n; ++ii)
+      error.guard(ii, [&] {
+        const auto i = static_cast<std::size_t>(ii);
+        typename S::ForceSum sum{};
+        for (std::size_t k = pass_.offset[i]; k < pass_.offset[i + 1]; ++k) {
+          const std::uint32_t j = pass_.index[k];
+          if (j > i) s.add_force(sum, p, i, j, terms_[k], true);
+          if (j < i) s.add_force(sum, p, i, j, terms_[lower_entry_[k]], false);
+        }
+        s.end_force(p, i, sum);
+      });
+    error.rethrow();
+    // Pairs served to the gathers: each ordered pair (i, j) counts once, as in the density pass.
+    force_pairs_ += static_cast<long long>(pass_.index.size() - real_);
     check(s, p);
   }
 
@@ -392,6 +415,18 @@ requires(K::dimension == Dim) class Driver {
       std::size_t k = pass_.offset[i];
       each(i, [&](std::uint32_t j) { pass_.index[k++] = j; });
     }
+    // The lists are symmetric and ascending: walking i upwards, the entries (j, i) with
+    // i < j fill the front of j's list in order.
+    lower_entry_.resize(pass_.index.size());
+    std::vector<std::size_t> next(pass_.offset.begin(), pass_.offset.end() - 1);
+    for (std::size_t i = 0; i < real_; ++i)
+      for (std::size_t k = pass_.offset[i]; k < pass_.offset[i + 1]; ++k) {
+        const std::uint32_t j = pass_.index[k];
+        if (j <= i || j >= real_) continue;
+        if (pass_.index[next[j]] != i)
+          throw std::logic_error("driver: the pass lists are not symmetric");
+        lower_entry_[next[j]++] = k;
+      }
   }
 
   /// The grid search: makes the ghosts of the walls (dropped and re-created), bins all
@@ -518,12 +553,14 @@ requires(K::dimension == Dim) class Driver {
   GhostMap<Dim> ghosts_;
   double depth_ = 0;
   long searches_ = 0;
-  bool listed_ = false;        ///< lists_ hold a search's pairs
-  NeighbourLists lists_;       ///< pairs within max(R_i, R_j) at the last search, self included
-  NeighbourLists pass_;        ///< of the real particles: pairs within max(H_i, H_j), self included
-  std::vector<double> reach_;  ///< R_i of the last search (real particles)
-  std::vector<Vec<Dim>> x_listed_;  ///< positions at the last search (real particles)
-  std::vector<double> H2_;          ///< (Gamma h)^2 of every particle, for the passes' reach
+  bool listed_ = false;   ///< lists_ hold a search's pairs
+  NeighbourLists lists_;  ///< pairs within max(R_i, R_j) at the last search, self included
+  NeighbourLists pass_;   ///< of the real particles: pairs within max(H_i, H_j), self included
+  std::vector<std::size_t> lower_entry_;      ///< entry k = (i, j), j < i: the entry (j, i)
+  std::vector<typename S::ForceTerm> terms_;  ///< the force term of entry (i, j), i < j
+  std::vector<double> reach_;                 ///< R_i of the last search (real particles)
+  std::vector<Vec<Dim>> x_listed_;            ///< positions at the last search (real particles)
+  std::vector<double> H2_;  ///< (Gamma h)^2 of every particle, for the passes' reach
   std::vector<double> inv_H_, norm_;
   Closest closest_;
   long long density_pairs_ = 0, force_pairs_ = 0;

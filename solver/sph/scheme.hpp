@@ -132,11 +132,16 @@ struct Scheme {
     }
   }
 
-  /// The pair term of the equations of motion (header), the viscosity Pi_ij of SphOptions and
-  /// the conduction du_i/dt = sum_j m_j alpha_u v_sig^u (u_i - u_j) / rho_bar dW_bar/dr,
-  /// v_sig^u = sqrt(|P_i - P_j| / rho_bar) (Price 2008, eqs. 28, 30). Every factor is written
-  /// symmetrically in i and j, so F_ji = -F_ij bit for bit.
-  void force_pair(ForceSum& s, const P& p, const Pair& pr) const {
+  /// What a pair contributes to both particles' sums: F_ij (the pair term of the equations of
+  /// motion, header), the symmetric viscous heating factor Pi_ij v_ij . grad W_bar and the
+  /// antisymmetric conduction factor alpha_u v_sig^u (u_i - u_j) / rho_bar dW_bar/dr,
+  /// v_sig^u = sqrt(|P_i - P_j| / rho_bar) (Price 2008, eqs. 28, 30), each times m_j for i.
+  struct ForceTerm {
+    Vec<Dim> F = Vec<Dim>::Zero();
+    double visc = 0, du = 0, v_sig = 0;
+  };
+
+  ForceTerm force_term(const P& p, const Pair& pr) const {
     const auto& f = p.fields;
     const std::size_t i = pr.i, j = pr.j;
     const double m_i = p.m[i], m_j = p.m[j];
@@ -144,20 +149,38 @@ struct Scheme {
     const double inv_r = 1 / pr.r;
     const double vdx = v_ij.dot(pr.dx);
     const double w = std::min(vdx * inv_r, 0.0);
-    const double v_sig = f.c[i] + f.c[j] - options.beta * w;
+    ForceTerm t;
+    t.v_sig = f.c[i] + f.c[j] - options.beta * w;
     const double rho_sum = f.rho[i] + f.rho[j];
-    const double alpha = 0.5 * (f.alpha_eff[i] + f.alpha_eff[j]);
-    const double Pi = -alpha * v_sig * w / rho_sum;
     const double dW_bar = 0.5 * (pr.dW_i + pr.dW_j);
-    const double scalar = f.P_hat[i] * (m_j - f.grad_h[i]) * pr.dW_i +
-                          f.P_hat[j] * (m_i - f.grad_h[j]) * pr.dW_j + (m_i * m_j) * Pi * dW_bar;
-    s.F -= (scalar * inv_r) * pr.dx;
-    s.visc += m_j * Pi * vdx * inv_r * dW_bar;
+    double scalar =
+        f.P_hat[i] * (m_j - f.grad_h[i]) * pr.dW_i + f.P_hat[j] * (m_i - f.grad_h[j]) * pr.dW_j;
+    if (w < 0) {  // approaching: Pi_ij = -alpha v_sig w / rho_bar
+      const double Pi = -0.5 * (f.alpha_eff[i] + f.alpha_eff[j]) * t.v_sig * w / rho_sum;
+      scalar += (m_i * m_j) * Pi * dW_bar;
+      t.visc = Pi * vdx * inv_r * dW_bar;
+    }
+    t.F = (-scalar * inv_r) * pr.dx;
     if (conduction()) {
       const double v_sig_u = std::sqrt(std::abs(f.P[i] - f.P[j]) * 2 / rho_sum);
-      s.du += m_j * options.conduction * v_sig_u * (f.u[i] - f.u[j]) * 2 / rho_sum * dW_bar;
+      t.du = options.conduction * v_sig_u * (f.u[i] - f.u[j]) * 2 / rho_sum * dW_bar;
     }
-    s.v_sig = std::max(s.v_sig, v_sig);
+    return t;
+  }
+
+  /// F_ji = -F_ij and the antisymmetric conduction change sign for the upper particle.
+  void add_force(ForceSum& s, const P& p, std::size_t, std::size_t other, const ForceTerm& t,
+                 bool lower) const {
+    const double m = p.m[other];
+    if (lower) {
+      s.F += t.F;
+      s.du += m * t.du;
+    } else {
+      s.F -= t.F;
+      s.du -= m * t.du;
+    }
+    s.visc += m * t.visc;
+    s.v_sig = std::max(s.v_sig, t.v_sig);
   }
 
   void end_force(P& p, std::size_t i, const ForceSum& s) const {
