@@ -278,6 +278,11 @@ struct Scheme {
     return 2 * cfl * spacing(p.fields.volume[i]) / p.fields.v_sig[i];
   }
 
+  /// The trace of the velocity gradient.
+  double velocity_divergence(const P& p, std::size_t i) const {
+    return p.fields.grad[i].template block<Dim, Dim>(1, 0).trace();
+  }
+
   /// What is unphysical about particle i after a force pass, if anything.
   std::string_view check(const P& p, std::size_t i) const {
     const auto& f = p.fields;

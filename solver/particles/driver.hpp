@@ -67,7 +67,8 @@ struct Pair {
 /// `add_force(sum, p, k, other, term, lower)` adds it to particle k's sum (`lower`: k is the
 /// pair's i). `check` returns an
 /// empty view for a physical particle, else what is wrong (the driver adds where and raises
-/// NumericalFailure). `time_step` is the particle's largest stable step.
+/// NumericalFailure). `time_step` is the particle's largest stable step; `velocity_divergence`
+/// its div v of the last passes (the driver predicts h with it).
 template <class S, int Dim>
 concept Scheme = FieldBlock<typename S::Fields> &&
     std::default_initializable<typename S::DensitySum> &&
@@ -86,6 +87,7 @@ concept Scheme = FieldBlock<typename S::Fields> &&
   s.kick(p, i, dt);
   s.drift(p, i, dt);
   { s.time_step(cp, i) } -> std::convertible_to<double>;
+  { s.velocity_divergence(cp, i) } -> std::convertible_to<double>;
   { s.check(cp, i) } -> std::convertible_to<std::string_view>;
 } &&(!S::needs_gradient_pass ||
      requires(const S s, Particles<Dim, typename S::Fields>& p,
@@ -160,7 +162,7 @@ requires(K::dimension == Dim) class Driver {
       const double H = K::Gamma * p.h[i];
       H2_[i] = H * H;
     }
-    filter_lists(p);
+    filter_lists();
   }
 
   /// Copies every field of the real particles to their ghosts (mirrored).
@@ -332,13 +334,20 @@ requires(K::dimension == Dim) class Driver {
   }
 
   /// The scheme's drift of every particle over dt; positions are wrapped into periodic boxes
-  /// by the next neighbours() call.
+  /// by the next neighbours() call. h is predicted from the continuity equation, dh/dt =
+  /// h div v / Dim (h ~ rho^(-1/Dim)), to first order: the next solve starts closer (it
+  /// then needs one Newton step fewer in smooth flow; the bracket guards the rest).
   void drift(const S& s, P& p, double dt) const {
     const long n = static_cast<long>(real_);
     FirstError error;
 #pragma omp parallel for schedule(static) num_threads(options_.threads)
-    for (long i = 0; i < n; ++i)
-      error.guard(i, [&] { s.drift(p, static_cast<std::size_t>(i), dt); });
+    for (long ii = 0; ii < n; ++ii)
+      error.guard(ii, [&] {
+        const auto i = static_cast<std::size_t>(ii);
+        const double growth = s.velocity_divergence(p, i) * dt / Dim;
+        s.drift(p, i, dt);
+        if (std::isfinite(growth)) p.h[i] *= std::clamp(1 + growth, 0.5, 2.0);
+      });
     error.rethrow();
   }
 
@@ -391,13 +400,13 @@ requires(K::dimension == Dim) class Driver {
   /// The pass lists of the real particles from the Verlet lists: the j with r_ij^2 <
   /// max(H_i, H_j)^2, self included, ascending (counted, then filled: the layout depends on
   /// the particles alone).
-  void filter_lists(const P& p) {
+  void filter_lists() {
     const long n = static_cast<long>(real_);
     pass_.offset.assign(real_ + 1, 0);
     auto each = [&](std::size_t i, auto&& take) {
-      for (std::uint32_t j : lists_.of(i)) {
-        const double r2 = grid_.domain().separation(p.x[i], p.x[j]).squaredNorm();
-        if (r2 < std::max(H2_[i], H2_[j])) take(j);
+      for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k) {
+        const std::uint32_t j = lists_.index[k];
+        if (r2_[k] < std::max(H2_[i], H2_[j])) take(j);
       }
     };
 #pragma omp parallel for schedule(static) num_threads(options_.threads)
@@ -470,6 +479,19 @@ requires(K::dimension == Dim) class Driver {
     reach_.assign(radius.begin(), radius.begin() + static_cast<long>(real_));
     x_listed_.assign(p.x.begin(), p.x.begin() + static_cast<long>(real_));
     listed_ = true;
+    measure_lists(p);
+  }
+
+  /// r2_[k]: the squared separation of the real particles' list entry k, now.
+  void measure_lists(const P& p) {
+    r2_.resize(lists_.offset[real_]);
+    const long n = static_cast<long>(real_);
+#pragma omp parallel for schedule(static) num_threads(options_.threads)
+    for (long ii = 0; ii < n; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k)
+        r2_[k] = grid_.domain().separation(p.x[i], p.x[lists_.index[k]]).squaredNorm();
+    }
   }
 
   /// The smoothing lengths from the last lists, if they still hold every neighbourhood: a
@@ -483,12 +505,17 @@ requires(K::dimension == Dim) class Driver {
     for (std::size_t i = 0; i < real_; ++i)
       d2 = std::max(d2, grid_.domain().separation(p.x[i], x_listed_[i]).squaredNorm());
     const double d = std::sqrt(d2);
-    refresh(p);  // the ghosts follow their particles
     std::vector<double> reach(real_);
-    for (std::size_t i = 0; i < real_; ++i) reach[i] = reach_[i] - 2 * d;
-    if (!solve_smoothing_lengths<K>(grid_.domain(), std::span<const Vec<Dim>>(p.x), lists_, reach,
-                                    std::span<double>(p.h), real_, options_.eta, options_.smoothing,
-                                    options_.threads))
+    for (std::size_t i = 0; i < real_; ++i) {
+      reach[i] = reach_[i] - 2 * d;
+      // A support already beyond its reach would fail the solve: search at once.
+      if (K::Gamma * p.h[i] > reach[i]) return false;
+    }
+    refresh(p);  // the ghosts follow their particles
+    measure_lists(p);
+    if (!solve_smoothing_lengths<K>(grid_.domain(), std::span<const Vec<Dim>>(p.x), lists_, r2_,
+                                    reach, std::span<double>(p.h), real_, options_.eta,
+                                    options_.smoothing, options_.threads))
       return false;
     if (has_walls_ && largest_support(p) + d > depth_) return false;
     refresh(p);
@@ -558,9 +585,10 @@ requires(K::dimension == Dim) class Driver {
   NeighbourLists pass_;   ///< of the real particles: pairs within max(H_i, H_j), self included
   std::vector<std::size_t> lower_entry_;      ///< entry k = (i, j), j < i: the entry (j, i)
   std::vector<typename S::ForceTerm> terms_;  ///< the force term of entry (i, j), i < j
-  std::vector<double> reach_;                 ///< R_i of the last search (real particles)
-  std::vector<Vec<Dim>> x_listed_;            ///< positions at the last search (real particles)
-  std::vector<double> H2_;  ///< (Gamma h)^2 of every particle, for the passes' reach
+  std::vector<double> r2_;          ///< squared separations of the real particles' list entries
+  std::vector<double> reach_;       ///< R_i of the last search (real particles)
+  std::vector<Vec<Dim>> x_listed_;  ///< positions at the last search (real particles)
+  std::vector<double> H2_;          ///< (Gamma h)^2 of every particle, for the passes' reach
   std::vector<double> inv_H_, norm_;
   Closest closest_;
   long long density_pairs_ = 0, force_pairs_ = 0;

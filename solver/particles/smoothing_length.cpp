@@ -295,8 +295,9 @@ SmoothingStats solve_smoothing_lengths(const CellGrid<K::dimension>& grid,
 template <Kernel K>
 bool solve_smoothing_lengths(const Domain<K::dimension>& domain,
                              std::span<const Vec<K::dimension>> x, const NeighbourLists& lists,
-                             std::span<const double> reach, std::span<double> h, std::size_t count,
-                             double eta, const SmoothingOptions& options, int threads) {
+                             std::span<const double> r2, std::span<const double> reach,
+                             std::span<double> h, std::size_t count, double eta,
+                             const SmoothingOptions& options, int threads) {
   const Problem<K> pb(eta, x.size(), domain, options);
   std::vector<double> solved(h.begin(), h.begin() + static_cast<long>(count));
   FirstError error;
@@ -311,7 +312,8 @@ bool solve_smoothing_lengths(const Domain<K::dimension>& domain,
         const auto i = static_cast<std::size_t>(ii);
         auto gather = [&](double) {  // the list is all there is
           if (!c.r.empty()) return false;
-          for (std::uint32_t j : lists.of(i)) c.r.push_back(domain.separation(x[i], x[j]).norm());
+          for (std::size_t k = lists.offset[i]; k < lists.offset[i + 1]; ++k)
+            c.r.push_back(std::sqrt(r2[k]));
           c.radius = reach[i];
           return true;
         };
@@ -358,13 +360,16 @@ std::vector<double> density_sum(const CellGrid<K::dimension>& grid,
       const SmoothingOptions&, int);                                                             \
   template bool solve_smoothing_lengths<Kern<1>>(                                                \
       const Domain<1>&, std::span<const Vec<1>>, const NeighbourLists&, std::span<const double>, \
-      std::span<double>, std::size_t, double, const SmoothingOptions&, int);                     \
+      std::span<const double>, std::span<double>, std::size_t, double, const SmoothingOptions&,  \
+      int);                                                                                      \
   template bool solve_smoothing_lengths<Kern<2>>(                                                \
       const Domain<2>&, std::span<const Vec<2>>, const NeighbourLists&, std::span<const double>, \
-      std::span<double>, std::size_t, double, const SmoothingOptions&, int);                     \
+      std::span<const double>, std::span<double>, std::size_t, double, const SmoothingOptions&,  \
+      int);                                                                                      \
   template bool solve_smoothing_lengths<Kern<3>>(                                                \
       const Domain<3>&, std::span<const Vec<3>>, const NeighbourLists&, std::span<const double>, \
-      std::span<double>, std::size_t, double, const SmoothingOptions&, int);                     \
+      std::span<const double>, std::span<double>, std::size_t, double, const SmoothingOptions&,  \
+      int);                                                                                      \
   template std::vector<double> density_sum<Kern<1>>(const CellGrid<1>&, std::span<const Vec<1>>, \
                                                     std::span<const double>,                     \
                                                     std::span<const double>, std::size_t, int);  \

@@ -67,17 +67,19 @@ SmoothingStats solve_smoothing_lengths(const CellGrid<K::dimension>& grid,
                                        std::size_t count, double eta,
                                        const SmoothingOptions& options = {}, int threads = 1);
 
-/// The same solve with the candidates of particle i the particles of lists.of(i) at their
-/// current positions (minimum image of `domain`), which must hold every particle within
-/// reach[i] of it (Verlet lists with a skin: the driver's reuse between searches). Summed in
-/// list order (ascending j), so results are identical for any `threads`. Returns false, with
-/// h unchanged, when some support Gamma h_i would exceed reach[i] (the caller then searches
-/// the grid); throws NumericalFailure as the grid solve does.
+/// The same solve with the candidates of particle i the particles of lists.of(i), their
+/// squared distances (at the minimum image of `domain`) r2[k] for list entry k; the list must
+/// hold every particle within reach[i] of i (Verlet lists with a skin: the driver's reuse
+/// between searches). Summed in list order (ascending j), so results are identical for any
+/// `threads`. Returns false, with h unchanged, when some support Gamma h_i would exceed
+/// reach[i] (the caller then searches the grid); throws NumericalFailure as the grid solve
+/// does (x names the particle).
 template <kernels::Kernel K>
 bool solve_smoothing_lengths(const Domain<K::dimension>& domain,
                              std::span<const Vec<K::dimension>> x, const NeighbourLists& lists,
-                             std::span<const double> reach, std::span<double> h, std::size_t count,
-                             double eta, const SmoothingOptions& options = {}, int threads = 1);
+                             std::span<const double> r2, std::span<const double> reach,
+                             std::span<double> h, std::size_t count, double eta,
+                             const SmoothingOptions& options = {}, int threads = 1);
 
 /// SPH density rho_i = sum_j m_j W(r_ij, h_i) (seed eq. 39) of particles i < `count`,
 /// gathered over all particles of `x` (ghosts included).
