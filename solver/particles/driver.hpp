@@ -109,8 +109,10 @@ struct DriverOptions {
   /// with h, so honest flows stay near 1 whatever the density.
   double pairing_limit = 0.01;
   /// Verlet skin: neighbour lists reach (1 + skin) H, so that they serve several steps;
-  /// negative: 0.5 in 1D (few neighbours: the search dominates), 0.25 in 2D and 3D (the
-  /// lists' volume grows as (1 + skin)^Dim).
+  /// negative: 1 in 1D (few neighbours: the search dominates; 1D Sod with the cubic spline
+  /// searches every 8 steps instead of 4 and executes 6 % fewer instructions than with 0.5;
+  /// callgrind),
+  /// 0.25 in 2D and 3D (the lists' volume grows as (1 + skin)^Dim).
   double skin = -1;
   int threads = 1;
   GridOptions grid;
@@ -138,7 +140,7 @@ requires(K::dimension == Dim) class Driver {
         walls_(walls),
         real_(real_count),
         skin_(options.skin >= 0 ? options.skin
-              : Dim == 1        ? 0.5
+              : Dim == 1        ? 1.0
                                 : 0.25) {
     for (int d = 0; d < Dim; ++d) {
       if (walls.periodic(d) != domain.periodic[d])

@@ -196,7 +196,7 @@ bool solve_one(const Problem<K>& pb, std::size_t i, const Vec<K::dimension>& xi,
   double lo = 0, hi = std::numeric_limits<double>::infinity();
   bool done = false;
   int it = 0;
-  std::string why = "the iteration cap was reached";
+  const char* why = "the iteration cap was reached";
   for (; it < pb.options.max_iterations; ++it) {
     double df = 0;
     const double f = evaluate(hh, df);

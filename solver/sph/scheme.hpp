@@ -42,12 +42,13 @@ struct Fields : particles::FieldArrays<Fields<Dim>> {
   std::vector<double> alpha, alpha_dot;  ///< viscosity alpha (Morris-Monaghan: evolved)
   std::vector<double> alpha_eff;         ///< alpha times the Balsara factor
   std::vector<double> u;                 ///< specific internal energy (for conduction)
+  std::vector<double> rho_gm1;           ///< rho^(gamma - 1): P = A rho rho_gm1
   std::vector<double> v_sig;             ///< largest signal velocity over the neighbours
 
   template <class F>
   void each(F&& f) {
     f(A), f(A_dot), f(A_pred), f(a), f(w), f(rho), f(grad_h), f(div_v), f(curl_v), f(P);
-    f(c), f(P_hat), f(alpha), f(alpha_dot), f(alpha_eff), f(u), f(v_sig);
+    f(c), f(P_hat), f(alpha), f(alpha_dot), f(alpha_eff), f(u), f(rho_gm1), f(v_sig);
   }
 };
 
@@ -114,7 +115,8 @@ struct Scheme {
   void prepare_force(P& p, std::size_t i) const {
     auto& f = p.fields;
     const double rho = f.rho[i];
-    f.P[i] = gas.pressure_from_entropy(rho, f.A_pred[i]);
+    f.rho_gm1[i] = std::pow(rho, gas.gamma - 1);  // the particle's one pow per step
+    f.P[i] = f.A_pred[i] * rho * f.rho_gm1[i];
     f.c[i] = std::sqrt(gas.gamma * f.P[i] / rho);
     f.P_hat[i] = p.m[i] * f.P[i] / (rho * rho);
     f.u[i] = f.P[i] / ((gas.gamma - 1) * rho);
@@ -186,7 +188,7 @@ struct Scheme {
   void end_force(P& p, std::size_t i, const ForceSum& s) const {
     auto& f = p.fields;
     f.a[i] = s.F / p.m[i];
-    const double to_A = (gas.gamma - 1) / std::pow(f.rho[i], gas.gamma - 1);  // dA = to_A du
+    const double to_A = (gas.gamma - 1) / f.rho_gm1[i];  // dA = to_A du
     f.A_dot[i] = to_A * (0.5 * s.visc + s.du);
     f.v_sig[i] = std::max(s.v_sig, 2 * f.c[i]);
   }
