@@ -109,10 +109,9 @@ struct DriverOptions {
   /// with h, so honest flows stay near 1 whatever the density.
   double pairing_limit = 0.01;
   /// Verlet skin: neighbour lists reach (1 + skin) H, so that they serve several steps;
-  /// negative: 1 in 1D (few neighbours: the search dominates; 1D Sod with the cubic spline
-  /// searches every 8 steps instead of 4 and executes 6 % fewer instructions than with 0.5;
-  /// callgrind),
-  /// 0.25 in 2D and 3D (the lists' volume grows as (1 + skin)^Dim).
+  /// negative: 1 in 1D (few neighbours, so the search dominates: on 1D Sod with the cubic
+  /// spline it runs every 8 steps instead of 4 with 0.5, 6 % fewer instructions by
+  /// callgrind), 0.25 in 2D and 3D (the lists' volume grows as (1 + skin)^Dim).
   double skin = -1;
   int threads = 1;
   GridOptions grid;
