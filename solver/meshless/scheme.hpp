@@ -68,6 +68,7 @@ struct Fields : particles::FieldArrays<Fields<Dim>> {
   std::vector<Vec<Dim>> v_half;  ///< velocity predicted to mid-step (the faces move with it)
   std::vector<double> volume;
   std::vector<State<Dim>> W;
+  std::vector<double> c;  ///< sound speed of W
   std::vector<Gradient<Dim>> grad;
   std::vector<Matrix<Dim>> G;  ///< Et_i^-1 (zero unless geometry is matrix)
   std::vector<double> condition;
@@ -79,7 +80,7 @@ struct Fields : particles::FieldArrays<Fields<Dim>> {
   void each(F&& f) {
     f(momentum), f(energy), f(mass_dot), f(energy_dot), f(momentum_dot), f(v_old), f(v_half);
     f(volume);
-    f(W), f(grad), f(G), f(condition), f(geometry), f(v_sig), f(bad_face);
+    f(W), f(c), f(grad), f(G), f(condition), f(geometry), f(v_sig), f(bad_face);
   }
   /// Ghost g mirrored across axis d (x_d -> -x_d): gradients and G change sign in column
   /// (and row) d; `reflect` also reverses the normal velocity, momentum and their rates.
@@ -163,6 +164,7 @@ struct Scheme {
     f.W[i][0] = m / V;
     f.W[i].template segment<Dim>(1) = v;
     f.W[i][Dim + 1] = (gas.gamma - 1) * (f.energy[i] - 0.5 * m * v.squaredNorm()) / V;
+    f.c[i] = sound_speed(f.W[i]);
     const Eigen::SelfAdjointEigenSolver<Matrix<Dim>> eigen(s.E, Eigen::EigenvaluesOnly);
     const double lo = eigen.eigenvalues().minCoeff(), hi = eigen.eigenvalues().maxCoeff();
     const double condition = lo > 0 ? hi / lo : std::numeric_limits<double>::infinity();
@@ -188,7 +190,7 @@ struct Scheme {
     if (f.geometry[pr.i] == Geometry::sph_fallback)
       s.sph.noalias() += (dW * (f.volume[pr.j] * pr.dW_i / pr.r)) * pr.dx.transpose();
     const double approach = std::min(0.0, (p.v[pr.i] - p.v[pr.j]).dot(pr.dx) / pr.r);
-    s.v_sig = std::max(s.v_sig, sound_speed(f.W[pr.i]) + sound_speed(f.W[pr.j]) - approach);
+    s.v_sig = std::max(s.v_sig, f.c[pr.i] + f.c[pr.j] - approach);
   }
 
   void end_gradient(P& p, std::size_t i, const GradientSum& s) const {
@@ -204,7 +206,7 @@ struct Scheme {
         f.grad[i].setZero();
         break;
     }
-    f.v_sig[i] = std::max(s.v_sig, 2 * sound_speed(f.W[i]));
+    f.v_sig[i] = std::max(s.v_sig, 2 * f.c[i]);
   }
 
   /// The velocity at mid-step, v - (dt / 2) grad P / rho (the Lagrangian acceleration of the
