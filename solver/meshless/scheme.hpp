@@ -70,7 +70,8 @@ struct Fields : particles::FieldArrays<Fields<Dim>> {
   std::vector<State<Dim>> W;
   std::vector<double> c;  ///< sound speed of W
   std::vector<Gradient<Dim>> grad;
-  std::vector<Matrix<Dim>> G;  ///< Et_i^-1 (zero unless geometry is matrix)
+  std::vector<State<Dim>> rest_rate;  ///< dW/dt of the primitive Euler equations at rest (w = 0)
+  std::vector<Matrix<Dim>> G;         ///< Et_i^-1 (zero unless geometry is matrix)
   std::vector<double> condition;
   std::vector<Geometry> geometry;
   std::vector<double> v_sig;
@@ -80,7 +81,7 @@ struct Fields : particles::FieldArrays<Fields<Dim>> {
   void each(F&& f) {
     f(momentum), f(energy), f(mass_dot), f(energy_dot), f(momentum_dot), f(v_old), f(v_half);
     f(volume);
-    f(W), f(c), f(grad), f(G), f(condition), f(geometry), f(v_sig), f(bad_face);
+    f(W), f(c), f(grad), f(rest_rate), f(G), f(condition), f(geometry), f(v_sig), f(bad_face);
   }
   /// Ghost g mirrored across axis d (x_d -> -x_d): gradients and G change sign in column
   /// (and row) d; `reflect` also reverses the normal velocity, momentum and their rates.
@@ -213,10 +214,21 @@ struct Scheme {
   /// primitive Euler equations): the faces move with it, as the particles do over the step
   /// (the drift's (v^n + v^{n+1}) / 2). With v^n instead, an MFV face lags the particles by
   /// dt a / 2 and carries a spurious mass flux rho A dt a / 2, a first-order error.
+  /// And the particle's part of the face prediction: the primitive Euler equations
+  /// dW/dt = -(v - w) . grad W - (rho div v, grad P / rho, gamma P div v) in the frame of a face
+  /// moving at w are rest_rate + grad W w.
   void prepare_force(P& p, std::size_t i) const {
     auto& f = p.fields;
     f.bad_face[i] = 0;
-    f.v_half[i] = p.v[i] - (half_dt / f.W[i][0]) * f.grad[i].row(Dim + 1).transpose();
+    const S& q = f.W[i];
+    const Gradient<Dim>& g = f.grad[i];
+    f.v_half[i] = p.v[i] - (half_dt / q[0]) * g.row(Dim + 1).transpose();
+    const double div = velocity_divergence(p, i);
+    S& rate = f.rest_rate[i];
+    rate.noalias() = -(g * q.template segment<Dim>(1));
+    rate[0] -= q[0] * div;
+    rate.template segment<Dim>(1) -= g.row(Dim + 1).transpose() / q[0];
+    rate[Dim + 1] -= gas.gamma * q[Dim + 1] * div;
   }
 
   /// The face flux of the pair (i, j), i < j: what i loses to j per unit time.
@@ -354,15 +366,8 @@ struct Scheme {
         if (options.pairwise_limiter) d = pairwise_limit(q[c], other[c], q[c] + d, s) - q[c];
         face[c] += d;
       }
-      // Primitive Euler equations in the face frame: v' = v - w carries the advective terms.
-      const Vec<Dim> v_rel = q.template segment<Dim>(1) - w;
-      double div = 0;
-      for (int d = 0; d < Dim; ++d) div += g(1 + d, d);
-      S rate;
-      rate[0] = -g.row(0).dot(v_rel) - q[0] * div;
-      for (int d = 0; d < Dim; ++d) rate[1 + d] = -g.row(1 + d).dot(v_rel) - g(Dim + 1, d) / q[0];
-      rate[Dim + 1] = -g.row(Dim + 1).dot(v_rel) - gas.gamma * q[Dim + 1] * div;
-      face += half_dt * rate;
+      // The primitive Euler equations in the face frame (prepare_force).
+      face += half_dt * (f.rest_rate[k] + g * w);
       if (!physical(face)) face = q;
     }
     face.template segment<Dim>(1) -= w;
