@@ -139,6 +139,53 @@ double energy_error(double cfl) {
   return worst;
 }
 
+TEST(Sph, SymmetricForcePassIsTheBruteForceGather) {
+  // The driver computes each pair's term once and hands it to both particles through its
+  // lists (reflective walls: ghosts too). A gather over every particle j != i with
+  // r_ij < max(H_i, H_j), ascending in j, must give the same accelerations up to the
+  // rounding of the kernel values (1e-16 relative per term, 1e-13 of the largest |a|).
+  RunConfig c = periodic(2, 0.1, 12, "cubic-spline");
+  c.scene.boundary[0] = {Boundary::reflective, Boundary::reflective};
+  c.choice.sph.conduction = 1;
+  Snapshot ic = ic::from_scene(c.scene, c.choice.resolution);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (std::size_t i = 0; i < ic.size(); ++i) {
+    for (int d = 0; d < 2; ++d) {
+      ic.coordinates[i][d] += 0.2 / c.choice.resolution * u(rng);
+      ic.velocities[i][d] = 0.3 * u(rng);
+    }
+    ic.pressures[i] *= 1 + 0.5 * u(rng);
+  }
+  Simulation<CubicSpline<2>> sim(c, ic);
+  sim.start();
+  using K = CubicSpline<2>;
+  const auto& p = sim.particles();
+  const auto& scheme = sim.scheme();
+  const auto& domain = sim.driver().grid().domain();
+  double a_max = 0, worst = 0;
+  for (std::size_t i = 0; i < sim.real(); ++i) {
+    Scheme<2>::ForceSum sum{};
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      particles::Pair<2> pr;
+      pr.i = std::min(i, j), pr.j = std::max(i, j);
+      pr.dx = domain.separation(p.x[pr.i], p.x[pr.j]);
+      pr.r = pr.dx.norm();
+      const double H_i = K::Gamma * p.h[pr.i], H_j = K::Gamma * p.h[pr.j];
+      if (j == i || !(pr.r < std::max(H_i, H_j))) continue;
+      pr.dW_i = kernels::dW_dr<K>(pr.r, p.h[pr.i]);
+      pr.dW_j = kernels::dW_dr<K>(pr.r, p.h[pr.j]);
+      scheme.add_force(sum, p, i, j, scheme.force_term(p, pr), i < j);
+    }
+    const Vec<2> a = sum.F / p.m[i];
+    a_max = std::max(a_max, a.norm());
+    worst = std::max(worst, (a - p.fields.a[i]).norm());
+  }
+  EXPECT_GT(sim.particles().size(), sim.real());  // the walls have ghosts
+  EXPECT_GT(a_max, 0);
+  EXPECT_LT(worst, 1e-13 * a_max);
+}
+
 TEST(Sph, EnergyErrorIsSecondOrderInDt) {
   // Kick-drift-kick is second order: halving dt divides the energy error by 4 (up to the
   // O(dt^2) relative correction of the leading term).
