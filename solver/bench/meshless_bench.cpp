@@ -1,7 +1,8 @@
 // Cost of the meshless schemes (Hopkins 2015) on the particle driver:
 // - face interactions per second of the gradient loop and of the flux loop (hllc, MFM), 1D,
 //   2D, 3D, on a periodic lattice with a sound wave on it (so the Riemann problems are not
-//   trivial): items_per_second = ordered pairs (i, j) per second;
+//   trivial): items_per_second = ordered pairs (i, j) per second (the flux loop solves each
+//   face's Riemann problem once for both particles: faces per second are half of it);
 // - 1D Sod (the periodic [0, 2) tube of the tests, 800 particles per unit length, t_end 0.2,
 //   cfl 0.3 for all), SPH, MFM and MFV in the same process: us per particle-step, steps and
 //   the ratios to SPH per particle-step and in time to t_end.
