@@ -67,8 +67,7 @@ struct Pair {
 /// `add_force(sum, p, k, other, term, lower)` adds it to particle k's sum (`lower`: k is the
 /// pair's i). `check` returns an
 /// empty view for a physical particle, else what is wrong (the driver adds where and raises
-/// NumericalFailure). `time_step` is the particle's largest stable step; `velocity_divergence`
-/// its div v of the last passes (the driver predicts h with it).
+/// NumericalFailure). `time_step` is the particle's largest stable step.
 template <class S, int Dim>
 concept Scheme = FieldBlock<typename S::Fields> &&
     std::default_initializable<typename S::DensitySum> &&
@@ -87,7 +86,6 @@ concept Scheme = FieldBlock<typename S::Fields> &&
   s.kick(p, i, dt);
   s.drift(p, i, dt);
   { s.time_step(cp, i) } -> std::convertible_to<double>;
-  { s.velocity_divergence(cp, i) } -> std::convertible_to<double>;
   { s.check(cp, i) } -> std::convertible_to<std::string_view>;
 } &&(!S::needs_gradient_pass ||
      requires(const S s, Particles<Dim, typename S::Fields>& p,
@@ -335,20 +333,16 @@ requires(K::dimension == Dim) class Driver {
   }
 
   /// The scheme's drift of every particle over dt; positions are wrapped into periodic boxes
-  /// by the next neighbours() call. h is predicted from the continuity equation, dh/dt =
-  /// h div v / Dim (h ~ rho^(-1/Dim)), to first order: the next solve starts closer (it
-  /// then needs one Newton step fewer in smooth flow; the bracket guards the rest).
+  /// by the next neighbours() call. h is not predicted (dh/dt = h div v / Dim): the solve
+  /// would accept a prediction within its tolerance, so h would wander by up to 1e-10 from
+  /// step to step, and on a hexagonal lattice at rest that noise grows ~7x per unit time
+  /// (uniform-2d-hexagonal: |v| 1e-9 at t = 10, against 6e-14 with h kept).
   void drift(const S& s, P& p, double dt) const {
     const long n = static_cast<long>(real_);
     FirstError error;
 #pragma omp parallel for schedule(static) num_threads(options_.threads)
-    for (long ii = 0; ii < n; ++ii)
-      error.guard(ii, [&] {
-        const auto i = static_cast<std::size_t>(ii);
-        const double growth = s.velocity_divergence(p, i) * dt / Dim;
-        s.drift(p, i, dt);
-        if (std::isfinite(growth)) p.h[i] *= std::clamp(1 + growth, 0.5, 2.0);
-      });
+    for (long i = 0; i < n; ++i)
+      error.guard(i, [&] { s.drift(p, static_cast<std::size_t>(i), dt); });
     error.rethrow();
   }
 

@@ -217,8 +217,6 @@ struct Scheme {
   /// Springel 2005, eq. 16).
   double time_step(const P& p, std::size_t i) const { return cfl * p.h[i] / p.fields.v_sig[i]; }
 
-  double velocity_divergence(const P& p, std::size_t i) const { return p.fields.div_v[i]; }
-
   /// What is unphysical about particle i after a force pass, if anything.
   std::string_view check(const P& p, std::size_t i) const {
     const auto& f = p.fields;
