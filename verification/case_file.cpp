@@ -1,5 +1,7 @@
 #include "verification/case_file.hpp"
 
+#include "verification/sweep.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -177,6 +179,21 @@ constexpr KeyDoc keys[] = {
     {"quick.riemann", "<as sweep>", "--quick: replaces sweep.riemann"},
     {"quick.limiter", "<as sweep>", "--quick: replaces sweep.limiter"},
     {"quick.cfl", "<as sweep>", "--quick: replaces sweep.cfl"},
+    // sweep(METHOD).KEY: written [sweep.METHOD] (a name of sweep.method, e.g. [sweep.sph]);
+    // only the axes the method uses. Precedence: sweep, quick, sweep.METHOD, quick.METHOD,
+    // then the command line.
+    {"sweep(METHOD).resolution", "<sweep.resolution>", "this method's resolutions"},
+    {"sweep(METHOD).kernel", "<sweep.kernel>", "this particle method's kernels"},
+    {"sweep(METHOD).eta", "<sweep.eta>", "this particle method's etas"},
+    {"sweep(METHOD).riemann", "<sweep.riemann>", "this method's Riemann solvers"},
+    {"sweep(METHOD).limiter", "<sweep.limiter>", "this method's limiters"},
+    {"sweep(METHOD).cfl", "<sweep.cfl>", "this method's Courant numbers"},
+    {"quick(METHOD).resolution", "<as sweep.METHOD>", "--quick: this method's resolutions"},
+    {"quick(METHOD).kernel", "<as sweep.METHOD>", "--quick: this particle method's kernels"},
+    {"quick(METHOD).eta", "<as sweep.METHOD>", "--quick: this particle method's etas"},
+    {"quick(METHOD).riemann", "<as sweep.METHOD>", "--quick: this method's Riemann solvers"},
+    {"quick(METHOD).limiter", "<as sweep.METHOD>", "--quick: this method's limiters"},
+    {"quick(METHOD).cfl", "<as sweep.METHOD>", "--quick: this method's Courant numbers"},
     {"meshless.pairwise_limiter", "true",
      "mfv, mfm: Hopkins' pairwise limiter after sweep.limiter (Hopkins 2015, appendix B)"},
     {"meshless.condition_limit", "1000.0",
@@ -616,8 +633,9 @@ std::string kernel_of(Table& t, const Value& v, std::string_view k) {
   return s;
 }
 
-/// The sweep axes of [sweep] (all, with defaults) or [quick] (only those given).
-SweepAxes read_axes(Table t, bool optional) {
+/// The sweep axes of [sweep] (all, with defaults), [quick] (only those given), or of one
+/// method's table (only those given, no method axis).
+SweepAxes read_axes(Table t, bool optional, bool with_method = true) {
   SweepAxes a;
   a.resolution = t.list(
       "resolution",
@@ -627,10 +645,11 @@ SweepAxes read_axes(Table t, bool optional) {
         return static_cast<int>(n);
       },
       optional);
-  a.method = t.list(
-      "method",
-      [&](const Value& v) { return t.name_of_value(v, "method", method_names, "method"); },
-      optional);
+  if (with_method)
+    a.method = t.list(
+        "method",
+        [&](const Value& v) { return t.name_of_value(v, "method", method_names, "method"); },
+        optional);
   a.kernel = t.list(
       "kernel", [&](const Value& v) { return kernel_of(t, v, "kernel"); }, optional);
   a.eta = t.list(
@@ -660,6 +679,34 @@ SweepAxes read_axes(Table t, bool optional) {
       },
       optional);
   return a;
+}
+
+/// The per-method tables of [sweep] or [quick] (`section`): each names a method of
+/// `methods` and gives only axes that method uses.
+std::map<Method, SweepAxes> read_method_axes(Table& t, const std::string& section,
+                                             const std::vector<Method>& methods) {
+  std::map<Method, SweepAxes> out;
+  for (const auto& [k, v] : t.value().as_table()) {
+    if (!v.is_table()) continue;
+    Method m{};
+    try {
+      m = parse_name(method_names, k, "method");
+    } catch (const Error& e) {
+      t.fail(v, k, std::string(e.what()) + " (a table in [" + section + "] names a method)");
+    }
+    if (std::find(methods.begin(), methods.end(), m) == methods.end())
+      t.fail(v, k, "names a method that sweep.method does not contain");
+    Table mt = t.sub(k)->typed(section + "(METHOD)");
+    const Relevance r = relevance(m);
+    for (const auto& [axis, used] : {std::pair<std::string_view, bool>{"kernel", r.kernel},
+                                     {"eta", r.kernel},
+                                     {"riemann", r.riemann},
+                                     {"limiter", r.limiter}})
+      if (!used && mt.has(axis))
+        mt.fail(*mt.get(axis), axis, "method '" + k + "' does not use this axis");
+    out[m] = read_axes(mt, true, false);
+  }
+  return out;
 }
 
 Selector read_selector(Table& t, bool riemann_only) {
@@ -1137,7 +1184,11 @@ void read_simulation(Table& root, Case& c) {
                  "method '" + std::string(name_of(method_names, c.sweep.method[i])) +
                      (advection_ic ? "' solves the Euler equations but initial.type = advection"
                                    : "' solves the advection equation but initial.type = " + type));
-  if (auto quick = root.sub("quick", true)) c.quick = read_axes(*quick, true);
+  c.sweep_of = read_method_axes(sweep, "sweep", c.sweep.method);
+  if (auto quick = root.sub("quick", true)) {
+    c.quick = read_axes(*quick, true);
+    c.quick_of = read_method_axes(*quick, "quick", c.sweep.method);
+  }
 
   if (auto ml = root.sub("meshless", true)) {
     c.meshless.pairwise_limiter = ml->boolean("pairwise_limiter");

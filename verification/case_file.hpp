@@ -4,6 +4,7 @@
 // "FILE:LINE: key 'a.b': ..."), and every default lives in one table, case_keys().
 #include <array>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <span>
@@ -212,7 +213,10 @@ struct Case {
   /// compare.front_density: elements denser than this are behind the front (a shock).
   std::optional<double> front_density;
   SweepAxes sweep;
-  SweepAxes quick;           ///< [quick] overrides of the sweep axes
+  SweepAxes quick;  ///< [quick] overrides of the sweep axes
+  /// [sweep.METHOD] and [quick.METHOD]: axes of one method (all but method) that replace the
+  /// general ones for its runs, e.g. SPH at its own resolutions beside the grid's.
+  std::map<Method, SweepAxes> sweep_of, quick_of;
   MeshlessOptions meshless;  ///< [meshless]: options of every mfv and mfm run
   RunLimits limits;
   Expect expect;

@@ -43,6 +43,22 @@ TEST(CaseFile, ValidCaseResolvesDefaults) {
   EXPECT_NE(shown.find("# limits.wall_seconds = 600.0"), std::string::npos);
 }
 
+TEST(CaseFile, MethodTablesGiveOneMethodItsOwnAxes) {
+  const Case c =
+      load_case(testdata / "valid.toml",
+                {"sweep.method=[\"grid-godunov\", \"sph\"]", "sweep.sph.resolution=[8, 12]",
+                 "sweep.sph.kernel=[\"wendland-c4\"]", "quick.sph.resolution=[4]"});
+  ASSERT_EQ(c.sweep_of.count(Method::sph), 1u);
+  EXPECT_EQ(c.sweep_of.at(Method::sph).resolution, (std::vector<int>{8, 12}));
+  EXPECT_EQ(c.sweep_of.at(Method::sph).kernel, (std::vector<std::string>{"wendland-c4"}));
+  EXPECT_TRUE(c.sweep_of.at(Method::sph).cfl.empty());  // not given: the general axis
+  EXPECT_EQ(c.quick_of.at(Method::sph).resolution, (std::vector<int>{4}));
+  EXPECT_EQ(c.sweep_of.count(Method::grid_godunov), 0u);
+  const std::string shown = show_case(c);
+  EXPECT_NE(shown.find("sweep.sph.resolution = [8, 12]\n"), std::string::npos);
+  EXPECT_NE(shown.find("quick.sph.resolution = [4]\n"), std::string::npos);
+}
+
 TEST(CaseFile, EveryBrokenFileGivesItsMessage) {
   int checked = 0;
   for (const auto& entry : std::filesystem::directory_iterator(testdata)) {

@@ -129,13 +129,19 @@ void parse_axis_option(SweepAxes& axes, const std::string& option, const std::st
 }
 
 std::vector<SweepPoint> expand(const Case& c, const SweepOverrides& overrides) {
-  SweepAxes a = c.sweep;
-  if (overrides.quick) apply(a, c.quick);
-  apply(a, overrides.axes);
+  SweepAxes general = c.sweep;
+  if (overrides.quick) apply(general, c.quick);
+  apply(general, overrides.axes);
   std::vector<SweepPoint> out;
   std::set<std::string> seen;
   const MethodChoice defaults;
-  for (Method m : a.method) {
+  for (Method m : general.method) {
+    // The method's own axes replace the general ones; the command line replaces both.
+    SweepAxes a = general;
+    if (const auto it = c.sweep_of.find(m); it != c.sweep_of.end()) apply(a, it->second);
+    if (const auto it = c.quick_of.find(m); overrides.quick && it != c.quick_of.end())
+      apply(a, it->second);
+    apply(a, overrides.axes);
     const Relevance r = relevance(m);
     const std::vector<std::string> kernels = r.kernel ? a.kernel : std::vector{defaults.kernel};
     const std::vector<riemann::Solver> solvers =

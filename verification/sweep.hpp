@@ -33,9 +33,9 @@ struct SweepOverrides {
 /// riemann and limiter); `option` names the option in errors ("--methods").
 void parse_axis_option(SweepAxes& axes, const std::string& option, const std::string& list);
 
-/// The points of `c`'s sweep after [quick] (if asked) and the command-line overrides, in the
-/// order method, kernel, eta, riemann, limiter, cfl, resolution (innermost), without
-/// duplicates.
+/// The points of `c`'s sweep after [quick] (if asked), each method's own axes ([sweep.METHOD],
+/// then [quick.METHOD] if asked) and the command-line overrides, in the order method, kernel,
+/// eta, riemann, limiter, cfl, resolution (innermost), without duplicates.
 std::vector<SweepPoint> expand(const Case& c, const SweepOverrides& overrides = {});
 
 /// The stable id of one run: FNV-1a 64 of the scene's resolved keys, the used axes of the

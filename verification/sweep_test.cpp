@@ -1,8 +1,11 @@
 // Sweep expansion: Cartesian product, axes a method does not use collapsed, overrides, ids.
 #include "verification/sweep.hpp"
 
+#include "solver/particles/smoothing_length.hpp"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 namespace hydro::verification {
@@ -51,6 +54,40 @@ TEST(Sweep, OverridesAndQuick) {
   EXPECT_EQ(o.axes.kernel.size(), 6u);
   EXPECT_THROW(parse_axis_option(o.axes, "--methods", "grid-roe"), Error);
   EXPECT_THROW(parse_axis_option(o.axes, "--resolutions", "12x"), Error);
+}
+
+TEST(Sweep, MethodTablesReplaceTheGeneralAxesForTheirMethod) {
+  Case c = sample_case();
+  c.sweep.method = {Method::grid_godunov, Method::sph};
+  c.sweep.riemann = {riemann::Solver::hllc};
+  c.sweep.eta = {};
+  c.sweep_of[Method::sph].resolution = {8, 12};
+  c.sweep_of[Method::sph].kernel = {"wendland-c4"};
+  c.quick.resolution = {4, 5, 6};
+  c.quick_of[Method::sph].resolution = {3};
+  auto count = [](const std::vector<SweepPoint>& points, Method m) {
+    return std::count_if(points.begin(), points.end(),
+                         [m](const SweepPoint& p) { return p.choice.method == m; });
+  };
+  const auto full = expand(c);
+  ASSERT_EQ(full.size(), 3u + 2u);
+  EXPECT_EQ(full[3].choice.resolution, 8);
+  EXPECT_EQ(full[4].choice.resolution, 12);
+  EXPECT_EQ(full[4].choice.kernel, "wendland-c4");
+  EXPECT_EQ(full[4].choice.eta, particles::default_eta("wendland-c4", 1));
+  // --quick: [quick] for the grid, [quick.sph] for SPH.
+  SweepOverrides o;
+  o.quick = true;
+  const auto quick = expand(c, o);
+  EXPECT_EQ(count(quick, Method::grid_godunov), 3);
+  ASSERT_EQ(count(quick, Method::sph), 1);
+  EXPECT_EQ(quick.back().choice.resolution, 3);
+  // Without [quick.sph], SPH keeps its [sweep.sph] resolutions under --quick.
+  c.quick_of.clear();
+  EXPECT_EQ(count(expand(c, o), Method::sph), 2);
+  // The command line replaces every method's axes.
+  parse_axis_option(o.axes, "--resolutions", "20");
+  for (const auto& p : expand(c, o)) EXPECT_EQ(p.choice.resolution, 20);
 }
 
 TEST(Sweep, IdsAreStableAndFollowTheConfiguration) {
