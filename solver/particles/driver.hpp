@@ -11,7 +11,10 @@
 // OpenMP threads. Pass neighbourhoods:
 //   density and gradient passes: the j with r_ij < H_i (self included, r = 0);
 //   force pass: the j != i with r_ij < max(H_i, H_j) (symmetric, so pair terms can be
-//   antisymmetric and conserve momentum to round-off).
+//   antisymmetric and conserve momentum to round-off). Each pair's term is computed once,
+//   by its lower index, into a buffer; then every particle gathers its terms in ascending j
+//   (SWIFT's symmetric pair interaction, kept deterministic: the sums are those of each
+//   particle computing all its pairs itself).
 // Verlet lists: the grid search lists every j with r_ij < max(R_i, R_j), R = (1 + skin) H,
 // and later steps reuse them while they provably hold every pass neighbourhood (the supports
 // grown by twice the largest displacement since the search stay inside R). Each step then
@@ -27,8 +30,10 @@
 #include <cstdint>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "solver/error.hpp"
@@ -57,9 +62,13 @@ struct Pair {
 
 /// The phases of a particle scheme (SWIFT's hydro.h / hydro_iact.h, checked by the compiler).
 /// `Sum` types are per-particle accumulators that the driver value-initialises, hands to the
-/// pair function of each neighbour and then to the matching end function. `check` returns an
+/// pair function of each neighbour and then to the matching end function. The force pass is
+/// symmetric: `force_term` computes the pair's term once, for the pair (i, j) with i < j, and
+/// `add_force(sum, p, k, other, term, lower)` adds it to particle k's sum (`lower`: k is the
+/// pair's i). `check` returns an
 /// empty view for a physical particle, else what is wrong (the driver adds where and raises
-/// NumericalFailure). `time_step` is the particle's largest stable step.
+/// NumericalFailure). `time_step` is the particle's largest stable step; `velocity_divergence`
+/// its div v of the last passes (the driver predicts h with it).
 template <class S, int Dim>
 concept Scheme = FieldBlock<typename S::Fields> &&
     std::default_initializable<typename S::DensitySum> &&
@@ -72,11 +81,13 @@ concept Scheme = FieldBlock<typename S::Fields> &&
   s.density_pair(ds, cp, pair);
   s.end_density(p, i, ds);
   s.prepare_force(p, i);
-  s.force_pair(fs, cp, pair);
+  { s.force_term(cp, pair) } -> std::same_as<typename S::ForceTerm>;
+  s.add_force(fs, cp, i, i, std::declval<const typename S::ForceTerm&>(), true);
   s.end_force(p, i, fs);
   s.kick(p, i, dt);
   s.drift(p, i, dt);
   { s.time_step(cp, i) } -> std::convertible_to<double>;
+  { s.velocity_divergence(cp, i) } -> std::convertible_to<double>;
   { s.check(cp, i) } -> std::convertible_to<std::string_view>;
 } &&(!S::needs_gradient_pass ||
      requires(const S s, Particles<Dim, typename S::Fields>& p,
@@ -151,7 +162,7 @@ requires(K::dimension == Dim) class Driver {
       const double H = K::Gamma * p.h[i];
       H2_[i] = H * H;
     }
-    filter_lists(p);
+    filter_lists();
   }
 
   /// Copies every field of the real particles to their ghosts (mirrored).
@@ -258,36 +269,50 @@ requires(K::dimension == Dim) class Driver {
       inv_H_[i] = 1 / (K::Gamma * p.h[i]);
       norm_[i] = K::C * kernels::detail::ipow<Dim>(inv_H_[i]);  // W = norm w(q)
     }
-    std::vector<long long> pairs(real_);
-    // A NumericalFailure of a pair (a Riemann solver that does not converge) names particle i.
+    // Each pair's term once, by its lower index (ghosts come after the real particles); a
+    // NumericalFailure of a pair (a Riemann solver that does not converge) names that particle.
+    terms_.resize(pass_.index.size());
 #pragma omp parallel for schedule(static) num_threads(options_.threads)
     for (long ii = 0; ii < n; ++ii)
       error.guard(ii, [&] {
         const auto i = static_cast<std::size_t>(ii);
         try {
-          typename S::ForceSum sum{};
           const double inv_Hi = inv_H_[i], norm_i = norm_[i];
-          long long count = 0;
-          for (std::uint32_t j : pass_.of(i)) {
+          for (std::size_t k = pass_.offset[i]; k < pass_.offset[i + 1]; ++k) {
+            const std::uint32_t j = pass_.index[k];
+            if (j <= i) continue;
             Pair<Dim> pr;
-            if (j == i || !in_reach(p, i, j, std::max(H2_[i], H2_[j]), pr)) continue;
-            ++count;
+            in_reach(p, i, j, std::numeric_limits<double>::infinity(), pr);
             const double inv_Hj = inv_H_[j], norm_j = norm_[j];
             const double qi = pr.r * inv_Hi, qj = pr.r * inv_Hj;
             pr.W_i = norm_i * K::w(qi);
             pr.dW_i = norm_i * inv_Hi * K::dw_dq(qi);
             pr.W_j = norm_j * K::w(qj);
             pr.dW_j = norm_j * inv_Hj * K::dw_dq(qj);
-            s.force_pair(sum, p, pr);
+            terms_[k] = s.force_term(p, pr);
           }
-          s.end_force(p, i, sum);
-          pairs[i] = count;
         } catch (const NumericalFailure& e) {
           throw NumericalFailure(std::string(e.what()) + " at " + where(p, i));
         }
       });
     error.rethrow();
-    for (long long c : pairs) force_pairs_ += c;
+    // Every particle gathers its terms in ascending j: the term of (j, i), j < i, sits at
+    // j's entry for i.
+#pragma omp parallel for schedule(static) num_threads(options_.threads)
+    for (long ii = 0; ii < n; ++ii)
+      error.guard(ii, [&] {
+        const auto i = static_cast<std::size_t>(ii);
+        typename S::ForceSum sum{};
+        for (std::size_t k = pass_.offset[i]; k < pass_.offset[i + 1]; ++k) {
+          const std::uint32_t j = pass_.index[k];
+          if (j > i) s.add_force(sum, p, i, j, terms_[k], true);
+          if (j < i) s.add_force(sum, p, i, j, terms_[lower_entry_[k]], false);
+        }
+        s.end_force(p, i, sum);
+      });
+    error.rethrow();
+    // Pairs served to the gathers: each ordered pair (i, j) counts once, as in the density pass.
+    force_pairs_ += static_cast<long long>(pass_.index.size() - real_);
     check(s, p);
   }
 
@@ -309,13 +334,20 @@ requires(K::dimension == Dim) class Driver {
   }
 
   /// The scheme's drift of every particle over dt; positions are wrapped into periodic boxes
-  /// by the next neighbours() call.
+  /// by the next neighbours() call. h is predicted from the continuity equation, dh/dt =
+  /// h div v / Dim (h ~ rho^(-1/Dim)), to first order: the next solve starts closer (it
+  /// then needs one Newton step fewer in smooth flow; the bracket guards the rest).
   void drift(const S& s, P& p, double dt) const {
     const long n = static_cast<long>(real_);
     FirstError error;
 #pragma omp parallel for schedule(static) num_threads(options_.threads)
-    for (long i = 0; i < n; ++i)
-      error.guard(i, [&] { s.drift(p, static_cast<std::size_t>(i), dt); });
+    for (long ii = 0; ii < n; ++ii)
+      error.guard(ii, [&] {
+        const auto i = static_cast<std::size_t>(ii);
+        const double growth = s.velocity_divergence(p, i) * dt / Dim;
+        s.drift(p, i, dt);
+        if (std::isfinite(growth)) p.h[i] *= std::clamp(1 + growth, 0.5, 2.0);
+      });
     error.rethrow();
   }
 
@@ -368,13 +400,13 @@ requires(K::dimension == Dim) class Driver {
   /// The pass lists of the real particles from the Verlet lists: the j with r_ij^2 <
   /// max(H_i, H_j)^2, self included, ascending (counted, then filled: the layout depends on
   /// the particles alone).
-  void filter_lists(const P& p) {
+  void filter_lists() {
     const long n = static_cast<long>(real_);
     pass_.offset.assign(real_ + 1, 0);
     auto each = [&](std::size_t i, auto&& take) {
-      for (std::uint32_t j : lists_.of(i)) {
-        const double r2 = grid_.domain().separation(p.x[i], p.x[j]).squaredNorm();
-        if (r2 < std::max(H2_[i], H2_[j])) take(j);
+      for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k) {
+        const std::uint32_t j = lists_.index[k];
+        if (r2_[k] < std::max(H2_[i], H2_[j])) take(j);
       }
     };
 #pragma omp parallel for schedule(static) num_threads(options_.threads)
@@ -392,6 +424,18 @@ requires(K::dimension == Dim) class Driver {
       std::size_t k = pass_.offset[i];
       each(i, [&](std::uint32_t j) { pass_.index[k++] = j; });
     }
+    // The lists are symmetric and ascending: walking i upwards, the entries (j, i) with
+    // i < j fill the front of j's list in order.
+    lower_entry_.resize(pass_.index.size());
+    std::vector<std::size_t> next(pass_.offset.begin(), pass_.offset.end() - 1);
+    for (std::size_t i = 0; i < real_; ++i)
+      for (std::size_t k = pass_.offset[i]; k < pass_.offset[i + 1]; ++k) {
+        const std::uint32_t j = pass_.index[k];
+        if (j <= i || j >= real_) continue;
+        if (pass_.index[next[j]] != i)
+          throw std::logic_error("driver: the pass lists are not symmetric");
+        lower_entry_[next[j]++] = k;
+      }
   }
 
   /// The grid search: makes the ghosts of the walls (dropped and re-created), bins all
@@ -435,6 +479,19 @@ requires(K::dimension == Dim) class Driver {
     reach_.assign(radius.begin(), radius.begin() + static_cast<long>(real_));
     x_listed_.assign(p.x.begin(), p.x.begin() + static_cast<long>(real_));
     listed_ = true;
+    measure_lists(p);
+  }
+
+  /// r2_[k]: the squared separation of the real particles' list entry k, now.
+  void measure_lists(const P& p) {
+    r2_.resize(lists_.offset[real_]);
+    const long n = static_cast<long>(real_);
+#pragma omp parallel for schedule(static) num_threads(options_.threads)
+    for (long ii = 0; ii < n; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k)
+        r2_[k] = grid_.domain().separation(p.x[i], p.x[lists_.index[k]]).squaredNorm();
+    }
   }
 
   /// The smoothing lengths from the last lists, if they still hold every neighbourhood: a
@@ -448,12 +505,17 @@ requires(K::dimension == Dim) class Driver {
     for (std::size_t i = 0; i < real_; ++i)
       d2 = std::max(d2, grid_.domain().separation(p.x[i], x_listed_[i]).squaredNorm());
     const double d = std::sqrt(d2);
-    refresh(p);  // the ghosts follow their particles
     std::vector<double> reach(real_);
-    for (std::size_t i = 0; i < real_; ++i) reach[i] = reach_[i] - 2 * d;
-    if (!solve_smoothing_lengths<K>(grid_.domain(), std::span<const Vec<Dim>>(p.x), lists_, reach,
-                                    std::span<double>(p.h), real_, options_.eta, options_.smoothing,
-                                    options_.threads))
+    for (std::size_t i = 0; i < real_; ++i) {
+      reach[i] = reach_[i] - 2 * d;
+      // A support already beyond its reach would fail the solve: search at once.
+      if (K::Gamma * p.h[i] > reach[i]) return false;
+    }
+    refresh(p);  // the ghosts follow their particles
+    measure_lists(p);
+    if (!solve_smoothing_lengths<K>(grid_.domain(), std::span<const Vec<Dim>>(p.x), lists_, r2_,
+                                    reach, std::span<double>(p.h), real_, options_.eta,
+                                    options_.smoothing, options_.threads))
       return false;
     if (has_walls_ && largest_support(p) + d > depth_) return false;
     refresh(p);
@@ -518,10 +580,13 @@ requires(K::dimension == Dim) class Driver {
   GhostMap<Dim> ghosts_;
   double depth_ = 0;
   long searches_ = 0;
-  bool listed_ = false;        ///< lists_ hold a search's pairs
-  NeighbourLists lists_;       ///< pairs within max(R_i, R_j) at the last search, self included
-  NeighbourLists pass_;        ///< of the real particles: pairs within max(H_i, H_j), self included
-  std::vector<double> reach_;  ///< R_i of the last search (real particles)
+  bool listed_ = false;   ///< lists_ hold a search's pairs
+  NeighbourLists lists_;  ///< pairs within max(R_i, R_j) at the last search, self included
+  NeighbourLists pass_;   ///< of the real particles: pairs within max(H_i, H_j), self included
+  std::vector<std::size_t> lower_entry_;      ///< entry k = (i, j), j < i: the entry (j, i)
+  std::vector<typename S::ForceTerm> terms_;  ///< the force term of entry (i, j), i < j
+  std::vector<double> r2_;          ///< squared separations of the real particles' list entries
+  std::vector<double> reach_;       ///< R_i of the last search (real particles)
   std::vector<Vec<Dim>> x_listed_;  ///< positions at the last search (real particles)
   std::vector<double> H2_;          ///< (Gamma h)^2 of every particle, for the passes' reach
   std::vector<double> inv_H_, norm_;
