@@ -340,6 +340,40 @@ TEST(Meshless, TimeStepIsTheCourantConditionOnTheSpacing) {
   expect_courant_step_on_spacing<WendlandC4<3>>();
 }
 
+/// Noh's cold gas (rho 1, p 1e-6, speed u0 = 1 towards the origin) in the unit box of `Dim`
+/// with reflective walls at the origin's faces, n particles per axis, cfl 0.8.
+RunConfig cold_gas_at_walls(int dim, int n, Method method) {
+  RunConfig c = periodic(dim, 0.6, n, method);
+  c.choice.cfl = 0.8;
+  for (int d = 0; d < dim; ++d)
+    c.scene.boundary[d] = {Boundary::reflective, Boundary::transmissive};
+  c.scene.initial = NohIC{};
+  return c;
+}
+
+template <class K>
+void expect_step_bounded_by_approach(Method method) {
+  // Each wall particle, half a spacing L from the wall, approaches its mirror image at 2 u0
+  // (c ~ 1e-3 u0: nothing else limits the step). A pair that closes at speed w must close at
+  // most cfl L per step, dt <= cfl L / (2 u0), or the particle passes its wall face (at the
+  // case's cfl 0.8 with the old v_sig = c_i + c_j + w it moved 0.8 L in step 1). The
+  // bound holds up to the sound speed's share (c / u0 ~ 1e-3).
+  constexpr int Dim = K::dimension;
+  const int n = Dim == 1 ? 100 : 20;
+  const RunConfig c = cold_gas_at_walls(Dim, n, method);
+  Simulation<K> sim(c);
+  sim.start();
+  const double bound = c.choice.cfl * (1.0 / n) / (2 * 1.0);
+  EXPECT_LE(sim.time_step(), bound) << K::name << " " << name_of(method_names, method);
+  EXPECT_GT(sim.time_step(), 0.9 * bound) << "the step is not the approach speed's";
+}
+
+TEST(Meshless, ColdGasAtAWallStepsAtMostCflSpacingsOverTheApproachSpeed) {
+  expect_step_bounded_by_approach<CubicSpline<1>>(Method::mfm);
+  expect_step_bounded_by_approach<CubicSpline<1>>(Method::mfv);
+  expect_step_bounded_by_approach<WendlandC4<2>>(Method::mfm);
+}
+
 TEST(Meshless, WideKernelsAreStableAtTheCaseCfl) {
   // The sod case's cfl 0.8 with the support as length (dt = cfl H / v_sig, H = 2.5-3 dx)
   // put c dt / dx above 1 and the contact blew up by step 5 for quintic-spline and

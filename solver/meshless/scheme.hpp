@@ -178,8 +178,12 @@ struct Scheme {
     }
   }
 
-  /// The gradient sums and the signal velocity v_sig = max_j c_i + c_j - min(0, v_ij . dx / r)
-  /// (Monaghan 1997's signal velocity, as Hopkins 2015 uses for the time step).
+  /// The gradient sums and the signal velocity v_sig = max_j c_i + c_j + 2 w_ij with
+  /// w_ij = -min(0, v_ij . dx / r) the speed at which the pair approaches (mirror ghosts
+  /// included: a particle streaming at u0 into a wall approaches its image at 2 u0). Monaghan
+  /// 1997's and GIZMO's c_i + c_j + w_ij, with time_step()'s 2 cfl L / v_sig, let a cold pair
+  /// close 2 cfl L per step: at cfl 0.8 Noh's wall particle, half a spacing from the wall,
+  /// crossed it in step 1. With 2 w_ij a pair closes at most cfl L per step.
   void gradient_pair(GradientSum& s, const P& p, const Pair& pr) const {
     if (pr.j == pr.i) return;
     const auto& f = p.fields;
@@ -187,8 +191,8 @@ struct Scheme {
     s.ls.noalias() -= (dW * pr.W_i) * pr.dx.transpose();
     if (f.geometry[pr.i] == Geometry::sph_fallback)
       s.sph.noalias() += (dW * (f.volume[pr.j] * pr.dW_i / pr.r)) * pr.dx.transpose();
-    const double approach = std::min(0.0, (p.v[pr.i] - p.v[pr.j]).dot(pr.dx) / pr.r);
-    s.v_sig = std::max(s.v_sig, sound_speed(f.W[pr.i]) + sound_speed(f.W[pr.j]) - approach);
+    const double approach = -std::min(0.0, (p.v[pr.i] - p.v[pr.j]).dot(pr.dx) / pr.r);
+    s.v_sig = std::max(s.v_sig, sound_speed(f.W[pr.i]) + sound_speed(f.W[pr.j]) + 2 * approach);
   }
 
   void end_gradient(P& p, std::size_t i, const GradientSum& s) const {
@@ -257,7 +261,8 @@ struct Scheme {
   }
 
   /// dt_i = 2 cfl L_i / v_sig,i with L_i = V_i^(1/D) the particle's spacing (GIZMO's
-  /// 2 C_cfl L_particle / v_sig with L_particle the mean spacing; Hopkins 2015, sect. 2.6).
+  /// 2 C_cfl L_particle / v_sig with L_particle the mean spacing; Hopkins 2015, sect. 2.6):
+  /// cfl L_i / max_j ((c_i + c_j) / 2 + w_ij), so no pair closes more than cfl L per step.
   /// Since v_sig >= 2 c this is the grid's Courant condition c dt <= cfl L on the spacing,
   /// the length that bounds the MUSCL-Hancock face update: its von Neumann limit on a 1D
   /// lattice is c dt / L = 1.00 (cubic spline) to 1.52 (Wendland C2) at the default etas, and
