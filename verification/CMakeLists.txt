@@ -58,7 +58,10 @@ foreach(case_file ${case_files})
   add_test(NAME verify_quick_${case}
            COMMAND verify --case ${case_file} --quick --no-report --fresh --jobs 1
                    --out ${PROJECT_BINARY_DIR}/verify-quick)
-  set_tests_properties(verify_quick_${case} PROPERTIES LABELS verification)
+  # ctest -j runs two of these at once, each run with OpenMP threads on every core: spinning
+  # waiters would then fill cpu_s (6x measured under load); passive waiting keeps it honest.
+  set_tests_properties(verify_quick_${case} PROPERTIES LABELS verification
+                       ENVIRONMENT OMP_WAIT_POLICY=passive)
   add_test(NAME verify_full_${case}
            COMMAND verify --case ${case_file} --no-report --fresh --out ${PROJECT_BINARY_DIR}/verify-full)
   set_tests_properties(verify_full_${case} PROPERTIES LABELS full RUN_SERIAL TRUE)
