@@ -81,9 +81,9 @@ void BM_MeshlessFluxLoop(benchmark::State& state) {
 BENCHMARK(BM_MeshlessGradientLoop<1>)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MeshlessGradientLoop<2>)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MeshlessGradientLoop<3>)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MeshlessFluxLoop<1>)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MeshlessFluxLoop<2>)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MeshlessFluxLoop<3>)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MeshlessFluxLoop<1>)->Unit(benchmark::kMillisecond)->MinTime(2);
+BENCHMARK(BM_MeshlessFluxLoop<2>)->Unit(benchmark::kMillisecond)->MinTime(2);
+BENCHMARK(BM_MeshlessFluxLoop<3>)->Unit(benchmark::kMillisecond)->MinTime(2);
 
 RunConfig sod(Method method) {
   return particles::test_scenes::sod(800, method, "cubic-spline", 0.3);
