@@ -194,6 +194,14 @@ constexpr KeyDoc keys[] = {
     {"quick(METHOD).riemann", "<as sweep.METHOD>", "--quick: this method's Riemann solvers"},
     {"quick(METHOD).limiter", "<as sweep.METHOD>", "--quick: this method's limiters"},
     {"quick(METHOD).cfl", "<as sweep.METHOD>", "--quick: this method's Courant numbers"},
+    {"sph.alpha", "1.0",
+     "sph: artificial viscosity alpha (the ceiling of a time-dependent alpha), >= 0"},
+    {"sph.beta", "2.0", "sph: the quadratic viscosity term beta (Monaghan 1997), >= 0"},
+    {"sph.balsara", "true", "sph: Balsara 1995 shear switch (2D and 3D)"},
+    {"sph.alpha_switch", "\"none\"", "sph: none or morris-monaghan (time-dependent alpha)"},
+    {"sph.alpha_min", "0.1", "sph: morris-monaghan floor of alpha, in [0, sph.alpha]"},
+    {"sph.alpha_decay", "0.1", "sph: morris-monaghan decay, tau = h / (alpha_decay c), > 0"},
+    {"sph.conduction", "0.0", "sph: artificial conduction alpha_u (Price 2008), >= 0; 0 is off"},
     {"meshless.pairwise_limiter", "true",
      "mfv, mfm: Hopkins' pairwise limiter after sweep.limiter (Hopkins 2015, appendix B)"},
     {"meshless.condition_limit", "1000.0",
@@ -1188,6 +1196,16 @@ void read_simulation(Table& root, Case& c) {
   if (auto quick = root.sub("quick", true)) {
     c.quick = read_axes(*quick, true);
     c.quick_of = read_method_axes(*quick, "quick", c.sweep.method);
+  }
+
+  if (auto t = root.sub("sph", true)) {
+    c.sph.alpha = t->real("alpha", 0);
+    c.sph.beta = t->real("beta", 0);
+    c.sph.balsara = t->boolean("balsara");
+    c.sph.alpha_switch = t->name("alpha_switch", viscosity_switch_names, "viscosity switch");
+    c.sph.alpha_min = t->real("alpha_min", 0, c.sph.alpha);
+    c.sph.alpha_decay = t->real("alpha_decay", 0, INFINITY, true);
+    c.sph.conduction = t->real("conduction", 0);
   }
 
   if (auto ml = root.sub("meshless", true)) {

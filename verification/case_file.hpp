@@ -217,6 +217,7 @@ struct Case {
   /// [sweep.METHOD] and [quick.METHOD]: axes of one method (all but method) that replace the
   /// general ones for its runs, e.g. SPH at its own resolutions beside the grid's.
   std::map<Method, SweepAxes> sweep_of, quick_of;
+  SphOptions sph;            ///< [sph]: options of every sph run
   MeshlessOptions meshless;  ///< [meshless]: options of every mfv and mfm run
   RunLimits limits;
   Expect expect;

@@ -176,6 +176,31 @@ TEST(CaseFile, MeshlessTableReachesEverySweepPointAndIsValidated) {
             "--set: key 'meshless.degenerate_limit': must be >= meshless.condition_limit");
 }
 
+TEST(CaseFile, SphTableReachesEverySweepPointAndIsValidated) {
+  const auto file = std::filesystem::path(HYDRO_BINARY_DIR) / "case_file_test_sph.toml";
+  std::ofstream(file) << "dimension = 1\nt_end = 0.1\n"
+                         "[initial]\ntype = \"uniform\"\nrho = 1.0\np = 1.0\n"
+                         "[sweep]\nresolution = [16, 32]\nmethod = [\"sph\"]\n"
+                         "[sph]\nalpha = 0.5\nalpha_switch = \"morris-monaghan\"\n";
+  const Case c = load_case(file);
+  EXPECT_DOUBLE_EQ(c.sph.alpha, 0.5);
+  EXPECT_DOUBLE_EQ(c.sph.beta, 2.0);  // default
+  EXPECT_NE(show_case(c).find("sph.alpha = 0.5\n"), std::string::npos);
+  const auto points = expand(c);
+  ASSERT_EQ(points.size(), 2u);
+  for (const auto& p : points) {
+    EXPECT_DOUBLE_EQ(p.choice.sph.alpha, 0.5);
+    EXPECT_EQ(p.choice.sph.alpha_switch, ViscositySwitch::morris_monaghan);
+  }
+  EXPECT_NE(points[0].id, expand(load_case(file, {"sph.beta=1.0"}))[0].id);
+  EXPECT_EQ(
+      message_of(file, {"sph.alpha_switch=\"cullen\""}).rfind("--set: key 'sph.alpha_switch': ", 0),
+      0u);
+  EXPECT_EQ(message_of(file, {"sph.alpha_min=0.7"}).rfind("--set: key 'sph.alpha_min': ", 0), 0u);
+  EXPECT_EQ(message_of(file, {"sph.alpha_decay=0.0"}).rfind("--set: key 'sph.alpha_decay': ", 0),
+            0u);
+}
+
 TEST(CaseFile, FamilyPrefixFindsEveryMember) {
   const auto family = find_cases("extremes");
   EXPECT_GE(family.size(), 6u);

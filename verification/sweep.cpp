@@ -158,7 +158,7 @@ std::vector<SweepPoint> expand(const Case& c, const SweepOverrides& overrides) {
           for (auto lim : limiters)
             for (double cfl : a.cfl)
               for (int n : a.resolution) {
-                MethodChoice ch{m, rs, lim, k, eta, n, cfl, {}, c.meshless};
+                MethodChoice ch{m, rs, lim, k, eta, n, cfl, c.sph, c.meshless};
                 std::string id = run_id(c, ch);
                 if (seen.insert(id).second) out.push_back({ch, std::move(id)});
               }
