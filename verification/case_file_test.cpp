@@ -155,12 +155,20 @@ TEST(CaseFile, ArrangementAndSeedAreValidatedAndShown) {
             "\"cubic\" is supported");
 }
 
-TEST(CaseFile, MeshlessTableReachesEverySweepPointAndIsValidated) {
-  const auto file = std::filesystem::path(HYDRO_BINARY_DIR) / "case_file_test_meshless.toml";
+/// A 1D uniform-gas case file in the build tree, named `name`, ending with `tail` (its sweep
+/// and option tables).
+std::filesystem::path uniform_case(const std::string& name, const std::string& tail) {
+  const auto file = std::filesystem::path(HYDRO_BINARY_DIR) / name;
   std::ofstream(file) << "dimension = 1\nt_end = 0.1\n"
                          "[initial]\ntype = \"uniform\"\nrho = 1.0\np = 1.0\n"
-                         "[sweep]\nresolution = [16]\nmethod = [\"mfm\", \"mfv\"]\n"
-                         "[meshless]\npairwise_limiter = false\n";
+                      << tail;
+  return file;
+}
+
+TEST(CaseFile, MeshlessTableReachesEverySweepPointAndIsValidated) {
+  const auto file = uniform_case("case_file_test_meshless.toml",
+                                 "[sweep]\nresolution = [16]\nmethod = [\"mfm\", \"mfv\"]\n"
+                                 "[meshless]\npairwise_limiter = false\n");
   const Case c = load_case(file);
   EXPECT_FALSE(c.meshless.pairwise_limiter);
   EXPECT_DOUBLE_EQ(c.meshless.condition_limit, 1e3);  // default
@@ -177,11 +185,9 @@ TEST(CaseFile, MeshlessTableReachesEverySweepPointAndIsValidated) {
 }
 
 TEST(CaseFile, SphTableReachesEverySweepPointAndIsValidated) {
-  const auto file = std::filesystem::path(HYDRO_BINARY_DIR) / "case_file_test_sph.toml";
-  std::ofstream(file) << "dimension = 1\nt_end = 0.1\n"
-                         "[initial]\ntype = \"uniform\"\nrho = 1.0\np = 1.0\n"
-                         "[sweep]\nresolution = [16, 32]\nmethod = [\"sph\"]\n"
-                         "[sph]\nalpha = 0.5\nalpha_switch = \"morris-monaghan\"\n";
+  const auto file = uniform_case("case_file_test_sph.toml",
+                                 "[sweep]\nresolution = [16, 32]\nmethod = [\"sph\"]\n"
+                                 "[sph]\nalpha = 0.5\nalpha_switch = \"morris-monaghan\"\n");
   const Case c = load_case(file);
   EXPECT_DOUBLE_EQ(c.sph.alpha, 0.5);
   EXPECT_DOUBLE_EQ(c.sph.beta, 2.0);  // default

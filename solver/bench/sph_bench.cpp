@@ -2,8 +2,9 @@
 // periodic lattice (4096 particles; 1D and 2D at the kernel's default eta, 3D at the eta of 50
 // neighbours): items per second = pair interactions per second (each ordered pair of a gather
 // counts once; the force pass computes each unordered pair's term once and serves both
-// gathers with it, so its rate of computed pair terms is half the items rate). And a whole 1D Sod run (2880 particles, as PySPH's sod_shocktube):
-// items per second = particle-steps per second, so us per particle-step = 1e6 / items_per_second.
+// gathers with it, so its rate of computed pair terms is half the items rate). And a whole 1D Sod
+// run (2880 particles, as PySPH's sod_shocktube): items per second = particle-steps per second, so
+// us per particle-step = 1e6 / items_per_second.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
