@@ -214,13 +214,15 @@ struct Scheme {
     f.v_sig[i] = std::max(s.v_sig, 2 * f.c[i]);
   }
 
-  /// The velocity at mid-step, v - (dt / 2) grad P / rho (the Lagrangian acceleration of the
-  /// primitive Euler equations): the faces move with it, as the particles do over the step
-  /// (the drift's (v^n + v^{n+1}) / 2). With v^n instead, an MFV face lags the particles by
-  /// dt a / 2 and carries a spurious mass flux rho A dt a / 2, a first-order error.
-  /// And the particle's part of the face prediction: the primitive Euler equations
-  /// dW/dt = -(v - w) . grad W - (rho div v, grad P / rho, gamma P div v) in the frame of a face
-  /// moving at w are rest_rate + grad W w.
+  /// Two per-particle parts of the faces:
+  /// - the velocity at mid-step, v - (dt / 2) grad P / rho (the Lagrangian acceleration of
+  ///   the primitive Euler equations): the faces move with it, as the particles do over the
+  ///   step (the drift's (v^n + v^{n+1}) / 2). With v^n instead, an MFV face lags the
+  ///   particles by dt a / 2 and carries a spurious mass flux rho A dt a / 2, a first-order
+  ///   error;
+  /// - the face prediction's rate at rest: in the frame of a face moving at w the primitive
+  ///   Euler equations dW/dt = -(v - w) . grad W - (rho div v, grad P / rho, gamma P div v)
+  ///   are rest_rate + grad W w.
   void prepare_force(P& p, std::size_t i) const {
     auto& f = p.fields;
     f.bad_face[i] = 0;
@@ -297,11 +299,6 @@ struct Scheme {
     return 2 * cfl * spacing(p.fields.volume[i]) / p.fields.v_sig[i];
   }
 
-  /// The trace of the velocity gradient.
-  double velocity_divergence(const P& p, std::size_t i) const {
-    return p.fields.grad[i].template block<Dim, Dim>(1, 0).trace();
-  }
-
   /// What is unphysical about particle i after a force pass, if anything.
   std::string_view check(const P& p, std::size_t i) const {
     const auto& f = p.fields;
@@ -339,6 +336,11 @@ struct Scheme {
     std::size_t k;
     double W, dW;  ///< W(r, h_k), dW/dr(r, h_k)
   };
+
+  /// div v: the trace of the velocity gradient.
+  static double velocity_divergence(const P& p, std::size_t i) {
+    return p.fields.grad[i].template block<Dim, Dim>(1, 0).trace();
+  }
 
   /// V^(1/D): the mean spacing of particles of volume V.
   static double spacing(double V) {
