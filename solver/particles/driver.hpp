@@ -223,6 +223,10 @@ requires(K::dimension == Dim) class Driver {
     const long n = static_cast<long>(real_);
     std::vector<double> closest(real_), partner(real_);
     std::vector<long long> pairs(real_);
+    if constexpr (S::needs_gradient_pass) {
+      gathered_.resize(pass_.index.size());
+      gathered_count_.resize(real_);
+    }
     parallel_for(n, options_.threads, [&](long ii) {
       const auto i = static_cast<std::size_t>(ii);
       s.init(p, i);
@@ -235,11 +239,14 @@ requires(K::dimension == Dim) class Driver {
       for (std::uint32_t j : pass_.of(i)) {
         Pair<Dim> pr;
         if (!in_reach(p, i, j, H2_[i], pr)) continue;
-        ++count;
         const double q = pr.r * inv_H, w = K::w(q), dw = K::dw_dq(q);
         pr.W_i = norm * w;
         pr.dW_i = norm * inv_H * dw;
         pr.dWdh_i = -K::Gamma * norm * inv_H * (Dim * w + q * dw);  // seed eq. 34
+        if constexpr (S::needs_gradient_pass)
+          gathered_[pass_.offset[i] + static_cast<std::size_t>(count)] = {pr.dx, pr.r, pr.W_i,
+                                                                          pr.dW_i, j};
+        ++count;
         s.density_pair(sum, p, pr);
         // A particle near a wall and its own mirror image are not a pair that merged.
         const bool own_image = j >= real_ && ghosts_.origin[j - real_] == i;
@@ -252,6 +259,7 @@ requires(K::dimension == Dim) class Driver {
       closest[i] = nearest * options_.eta / h;
       partner[i] = static_cast<double>(near_j);
       pairs[i] = count;
+      if constexpr (S::needs_gradient_pass) gathered_count_[i] = static_cast<std::size_t>(count);
     });
     closest_ = Closest{};
     for (std::size_t i = 0; i < real_; ++i)
@@ -282,20 +290,27 @@ requires(K::dimension == Dim) class Driver {
   }
 
   /// The gradient pass alone over the real particles, then the ghosts refreshed (density()
-  /// runs it when the scheme needs it; public so that benchmarks can time it apart).
+  /// runs it when the scheme needs it; public so that benchmarks can time it apart). Its
+  /// neighbourhoods r_ij < H_i are the density pass's, at the same positions and h: it takes
+  /// the pairs and kernel values that the last density pass recorded instead of computing
+  /// them again.
   void gradient(const S& s, P& p) const requires S::needs_gradient_pass {
     const long n = static_cast<long>(real_);
     parallel_for(n, options_.threads, [&](long ii) {
       const auto i = static_cast<std::size_t>(ii);
       typename S::GradientSum sum{};
-      const double inv_H = 1 / (K::Gamma * p.h[i]);
-      const double norm = K::C * kernels::detail::ipow<Dim>(inv_H);
-      for (std::uint32_t j : pass_.of(i)) {
+      const std::size_t first = pass_.offset[i];
+      for (std::size_t k = first; k < first + gathered_count_[i]; ++k) {
+        const Gathered& g = gathered_[k];
         Pair<Dim> pr;
-        if (!in_reach(p, i, j, H2_[i], pr)) continue;
-        const double q = pr.r * inv_H;
-        pr.W_i = norm * K::w(q);
-        pr.dW_i = norm * inv_H * K::dw_dq(q);
+        pr.i = i;
+        pr.j = g.j;
+        pr.dx = g.dx;
+        pr.r = g.r;
+        pr.h_i = p.h[i];
+        pr.h_j = p.h[g.j];
+        pr.W_i = g.W;
+        pr.dW_i = g.dW;
         s.gradient_pair(sum, p, pr);
       }
       s.end_gradient(p, i, sum);
@@ -613,6 +628,16 @@ requires(K::dimension == Dim) class Driver {
   std::vector<Vec<Dim>> x_listed_;  ///< positions at the last search (real particles)
   std::vector<double> H2_;          ///< (Gamma h)^2 of every particle, for the passes' reach
   std::vector<double> inv_H_, norm_;
+  /// A pair of the density pass, r_ij < H_i, with W(r, h_i) and dW/dr(r, h_i).
+  struct Gathered {
+    Vec<Dim> dx;
+    double r, W, dW;
+    std::uint32_t j;
+  };
+  /// The density pass's pairs of real particle i (for the gradient pass):
+  /// gathered_[pass_.offset[i] ..) in ascending j, gathered_count_[i] of them.
+  std::vector<Gathered> gathered_;
+  std::vector<std::size_t> gathered_count_;
   Closest closest_;
   long long density_pairs_ = 0, force_pairs_ = 0, between_work_ = 0;
 };
