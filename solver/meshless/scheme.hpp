@@ -196,8 +196,7 @@ struct Scheme {
   /// close 2 cfl L per step: at cfl 0.8 Noh's wall particle, half a spacing from the wall,
   /// crossed it in step 1. With 2 w_ij a pair closes at most cfl L per step.
   void gradient_pair(GradientSum& s, const P& p, const Pair& pr) const {
-    if (pr.j == pr.i) return;
-    const auto& f = p.fields;
+    const auto& f = p.fields;  // the driver's gradient pass has no self pair
     const S dW = f.W[pr.j] - f.W[pr.i];
     s.ls.noalias() -= (dW * pr.W_i) * pr.dx.transpose();
     if (f.geometry[pr.i] == Geometry::sph_fallback)
@@ -436,7 +435,8 @@ struct Scheme {
       return out;
     }
     const Vec<Dim> A = face_area(p, a.k, a.W, a.dW, b.k, b.W, b.dW, dx, r);
-    const double area = A.norm();
+    // In 1D |A| without the square root: sqrt(fl(A^2)) is |A| exactly (round to nearest).
+    const double area = Dim == 1 ? std::abs(A[0]) : A.norm();
     if (!(area > 0)) return out;
     const Vec<Dim> n = A * (1 / area);  // from a towards b
     // Face between the particles at x_a + s (x_b - x_a), s = h_a / (h_a + h_b), moving with

@@ -10,7 +10,8 @@
 // only i's own sums and fields are written, so results are bit-identical for any number of
 // OpenMP threads (parallel_for, first_error.hpp: one thread runs without OpenMP). Pass
 // neighbourhoods:
-//   density and gradient passes: the j with r_ij < H_i (self included, r = 0);
+//   density pass: the j with r_ij < H_i (self included, r = 0); gradient pass: the same j
+//   but i itself (the pairs and kernel values the density pass recorded);
 //   force pass: the j != i with r_ij < max(H_i, H_j) (symmetric, so pair terms can be
 //   antisymmetric and conserve momentum to round-off). Each pair's term is computed once,
 //   by its lower index, into a buffer; then every particle gathers its terms in ascending j
@@ -236,6 +237,7 @@ requires(K::dimension == Dim) class Driver {
       const double h = p.h[i], inv_H = 1 / (K::Gamma * h);
       const double norm = K::C * kernels::detail::ipow<Dim>(inv_H);
       long long count = 0;
+      std::size_t gathered = 0;  // pairs j != i recorded for the gradient pass
       for (std::uint32_t j : pass_.of(i)) {
         Pair<Dim> pr;
         if (!in_reach(p, i, j, H2_[i], pr)) continue;
@@ -244,8 +246,7 @@ requires(K::dimension == Dim) class Driver {
         pr.dW_i = norm * inv_H * dw;
         pr.dWdh_i = -K::Gamma * norm * inv_H * (Dim * w + q * dw);  // seed eq. 34
         if constexpr (S::needs_gradient_pass)
-          gathered_[pass_.offset[i] + static_cast<std::size_t>(count)] = {pr.dx, pr.r, pr.W_i,
-                                                                          pr.dW_i, j};
+          if (j != i) gathered_[pass_.offset[i] + gathered++] = {pr.dx, pr.r, pr.W_i, pr.dW_i, j};
         ++count;
         s.density_pair(sum, p, pr);
         // A particle near a wall and its own mirror image are not a pair that merged.
@@ -259,7 +260,7 @@ requires(K::dimension == Dim) class Driver {
       closest[i] = nearest * options_.eta / h;
       partner[i] = static_cast<double>(near_j);
       pairs[i] = count;
-      if constexpr (S::needs_gradient_pass) gathered_count_[i] = static_cast<std::size_t>(count);
+      if constexpr (S::needs_gradient_pass) gathered_count_[i] = gathered;
     });
     closest_ = Closest{};
     for (std::size_t i = 0; i < real_; ++i)
@@ -291,9 +292,9 @@ requires(K::dimension == Dim) class Driver {
 
   /// The gradient pass alone over the real particles, then the ghosts refreshed (density()
   /// runs it when the scheme needs it; public so that benchmarks can time it apart). Its
-  /// neighbourhoods r_ij < H_i are the density pass's, at the same positions and h: it takes
-  /// the pairs and kernel values that the last density pass recorded instead of computing
-  /// them again.
+  /// neighbourhoods r_ij < H_i, j != i, are the density pass's, at the same positions and h:
+  /// it takes the pairs and kernel values that the last density pass recorded instead of
+  /// computing them again.
   void gradient(const S& s, P& p) const requires S::needs_gradient_pass {
     const long n = static_cast<long>(real_);
     parallel_for(n, options_.threads, [&](long ii) {
@@ -628,7 +629,7 @@ requires(K::dimension == Dim) class Driver {
   std::vector<Vec<Dim>> x_listed_;  ///< positions at the last search (real particles)
   std::vector<double> H2_;          ///< (Gamma h)^2 of every particle, for the passes' reach
   std::vector<double> inv_H_, norm_;
-  /// A pair of the density pass, r_ij < H_i, with W(r, h_i) and dW/dr(r, h_i).
+  /// A pair of the density pass, r_ij < H_i and j != i, with W(r, h_i) and dW/dr(r, h_i).
   struct Gathered {
     Vec<Dim> dx;
     double r, W, dW;
