@@ -246,6 +246,10 @@ struct MeshlessOptions {
   /// degenerate: the run ends unstable.
   double degenerate_limit = 1e10;
   FaceClosure face_closure = FaceClosure::none;
+  /// Dual energy (Bryan et al. 1995's eta): where the thermal energy E - m v^2 / 2 is below
+  /// this fraction of E, the pressure comes from the entropy P / rho^gamma carried with the
+  /// mass instead. 0: off (the pressure always from E).
+  double dual_energy = 0;
 };
 
 /// One sweep point: the method and its parameters.

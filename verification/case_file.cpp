@@ -211,6 +211,9 @@ constexpr KeyDoc keys[] = {
     {"meshless.face_closure", "\"none\"",
      "mfv, mfm: none (Hopkins 2015 eq. 18 areas) or laplacian (areas corrected so that "
      "sum_j A_ij = 0 on any arrangement: a uniform state stays uniform)"},
+    {"meshless.dual_energy", "0.0",
+     "mfv, mfm: thermal fraction of the total energy below which the pressure comes from the "
+     "entropy carried with the mass (Bryan et al. 1995), in [0, 1); 0 is off"},
     {"limits.wall_seconds", "600.0", "per run: wall time after which it fails, > 0"},
     {"limits.max_steps", "10000000", "per run: steps after which it fails, >= 1"},
     {"limits.min_dt_fraction", "1e-8", "per run: dt below this times the first dt = collapse"},
@@ -1219,6 +1222,7 @@ void read_simulation(Table& root, Case& c) {
       ml->fail(ml->need("degenerate_limit"), "degenerate_limit",
                "must be >= meshless.condition_limit");
     c.meshless.face_closure = ml->name("face_closure", face_closure_names, "face closure");
+    c.meshless.dual_energy = ml->real("dual_energy", 0, 1, false, true);
   }
 
   if (auto lim = root.sub("limits", true)) {

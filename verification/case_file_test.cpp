@@ -192,6 +192,14 @@ TEST(CaseFile, MeshlessTableReachesEverySweepPointAndIsValidated) {
   EXPECT_EQ(message_of(file, {"meshless.face_closure=exact"}),
             "--set: key 'meshless.face_closure': unknown face closure 'exact' (known: none, "
             "laplacian)");
+  // dual_energy: off (0) by default, a fraction in [0, 1), shown, settable, part of the run id.
+  EXPECT_EQ(c.meshless.dual_energy, 0.0);
+  EXPECT_NE(show_case(c).find("meshless.dual_energy = 0.0\n"), std::string::npos);
+  const Case dual = load_case(file, {"meshless.dual_energy=1e-3"});
+  EXPECT_DOUBLE_EQ(expand(dual)[0].choice.meshless.dual_energy, 1e-3);
+  EXPECT_NE(points[0].id, expand(dual)[0].id);
+  EXPECT_EQ(message_of(file, {"meshless.dual_energy=1.0"}),
+            "--set: key 'meshless.dual_energy': value 1.0 out of range (must be [0.0, 1.0))");
 }
 
 TEST(CaseFile, SphTableReachesEverySweepPointAndIsValidated) {

@@ -19,6 +19,8 @@ void validate(const RunConfig& config) {
   if (!(o.condition_limit >= 1)) throw Error(name + ": meshless.condition_limit must be >= 1");
   if (!(o.degenerate_limit >= o.condition_limit))
     throw Error(name + ": meshless.degenerate_limit must be >= meshless.condition_limit");
+  if (!(o.dual_energy >= 0 && o.dual_energy < 1))
+    throw Error(name + ": meshless.dual_energy must be in [0, 1)");
 }
 
 }  // namespace
@@ -32,6 +34,10 @@ void describe(const RunConfig& config, RunResult& result) {
       (m.meshless.face_closure == FaceClosure::laplacian
            ? " closed by a graph-Laplacian correction (sum_j A_ij = 0)"
            : "") +
+      (m.meshless.dual_energy > 0
+           ? "; dual energy (pressure from the entropy where the thermal energy is below "
+             "meshless.dual_energy of E)"
+           : "") +
       "; " + std::string(name_of(riemann::solver_names, m.riemann)) + " Riemann solver, " +
       std::string(name_of(limiter_names, m.limiter)) + " limiter" +
       (m.meshless.pairwise_limiter ? " + Hopkins pairwise limiter" : "") +
@@ -43,7 +49,8 @@ void describe(const RunConfig& config, RunResult& result) {
        {"pairwise_limiter", m.meshless.pairwise_limiter ? 1.0 : 0.0},
        {"condition_limit", m.meshless.condition_limit},
        {"degenerate_limit", m.meshless.degenerate_limit},
-       {"face_closure_laplacian", m.meshless.face_closure == FaceClosure::laplacian ? 1.0 : 0.0}});
+       {"face_closure_laplacian", m.meshless.face_closure == FaceClosure::laplacian ? 1.0 : 0.0},
+       {"dual_energy", m.meshless.dual_energy}});
 }
 
 RunResult run(const RunConfig& config) {

@@ -535,6 +535,58 @@ TEST(Meshless, ColdGasAtAWallStepsAtMostCflSpacingsOverTheApproachSpeed) {
   expect_step_bounded_by_approach<WendlandC4<2>>(Method::mfm);
 }
 
+TEST(Meshless, DualEnergyKeepsTheColdInflowAdiabatic) {
+  // Noh's inflow converges on the corner with p / (rho u0^2) = 1e-6. Ahead of the shock
+  // (r_s = t / 3) it is adiabatic: the entropy A = P / rho^gamma of the gas stays what it
+  // was. MFV's pressure from E - m v^2 / 2 loses it (noh-2d, Wendland C4, n = 32: negative
+  // at t = 0.23). With the dual-energy switch the pressure there comes from the entropy that
+  // the mass fluxes carry from the upwind particle: m' A' = (m - dm_out) A + sum dm_in A_up is
+  // a convex combination, so A stays inside the range of the initial A (which the kernel
+  // densities spread about p0 / rho0^gamma near the boundaries), up to rounding (1e-16
+  // relative per flux, O(10) fluxes per particle-step, 70 steps). Behind the shock the thermal
+  // energy is most of E, so the entropy is set from E, and the shock has raised it.
+  using K = WendlandC4<2>;
+  RunConfig c = cold_gas_at_walls(2, 32, Method::mfv);
+  c.choice.kernel = std::string(K::name);
+  c.choice.eta = particles::default_eta(c.choice.kernel, 2);
+  c.choice.meshless.dual_energy = 1e-3;
+  c.scene.t_end = 0.3;
+  Simulation<K> start(c);
+  start.start();
+  double lo = INFINITY, hi = 0;
+  for (std::size_t i = 0; i < start.real(); ++i) {
+    const double A = start.particles().fields.entropy[i] / start.particles().m[i];
+    lo = std::min(lo, A), hi = std::max(hi, A);
+  }
+  EXPECT_NEAR(lo, 1e-6, 0.01 * 1e-6) << "the initial entropy is p0 / rho0^gamma";
+  EXPECT_NEAR(hi, 1e-6, 0.01 * 1e-6) << "the initial entropy is p0 / rho0^gamma";
+  Simulation<K> sim(c);
+  const RunResult r = sim.run();
+  ASSERT_EQ(r.status, Status::ok) << r.reason;
+  const auto& p = sim.particles();
+  const double gamma = c.scene.gamma, r_s = c.scene.t_end / 3;
+  int ahead = 0, behind = 0;
+  for (std::size_t i = 0; i < sim.real(); ++i) {
+    const double radius = p.x[i].norm(), rho = p.fields.W[i][0], P = p.fields.W[i][3];
+    const double A = P / std::pow(rho, gamma);
+    // Ahead: beyond the shock's width (3 cells, the noh-2d front bound) and the support of
+    // its particles (H = 3.6 spacings for Wendland C4 at eta 1.64), from which the upwind
+    // mixing can bring the shocked entropy.
+    if (radius > r_s + (3 + 3.6) / 32) {
+      EXPECT_GE(A, lo * (1 - 1e-12)) << "ahead of the shock at r = " << radius;
+      EXPECT_LE(A, hi * (1 + 1e-12)) << "ahead of the shock at r = " << radius;
+      ++ahead;
+    }
+    if (radius < r_s / 2) {
+      EXPECT_NEAR(p.fields.entropy[i] / p.m[i], A, 1e-12 * A) << "behind, at r = " << radius;
+      EXPECT_GT(A, 1e3 * hi) << "the shock raised the entropy, at r = " << radius;
+      ++behind;
+    }
+  }
+  EXPECT_GT(ahead, 500);
+  EXPECT_GT(behind, 5);
+}
+
 TEST(Meshless, WideKernelsAreStableAtTheCaseCfl) {
   // The sod case's cfl 0.8 with the support as length (dt = cfl H / v_sig, H = 2.5-3 dx)
   // put c dt / dx above 1 and the contact blew up by step 5 for quintic-spline and

@@ -66,7 +66,10 @@ template <int Dim>
 struct Fields : particles::FieldArrays<Fields<Dim>> {
   std::vector<Vec<Dim>> momentum;  ///< m v
   std::vector<double> energy;      ///< total energy m (v^2 / 2 + u)
-  std::vector<double> mass_dot, energy_dot;
+  /// m A with A = P / rho^gamma: the dual-energy switch's second variable (mass-weighted, so
+  /// MFV's mass fluxes carry it; MeshlessOptions::dual_energy)
+  std::vector<double> entropy;
+  std::vector<double> mass_dot, energy_dot, entropy_dot;
   std::vector<Vec<Dim>> momentum_dot;
   std::vector<Vec<Dim>> v_old;   ///< velocity at the start of the step (the drift uses the mean)
   std::vector<Vec<Dim>> v_half;  ///< velocity predicted to mid-step (the faces move with it)
@@ -84,7 +87,8 @@ struct Fields : particles::FieldArrays<Fields<Dim>> {
 
   template <class F>
   void each(F&& f) {
-    f(momentum), f(energy), f(mass_dot), f(energy_dot), f(momentum_dot), f(v_old), f(v_half);
+    f(momentum), f(energy), f(entropy), f(mass_dot), f(energy_dot), f(entropy_dot);
+    f(momentum_dot), f(v_old), f(v_half);
     f(volume);
     f(W), f(c), f(grad), f(rest_rate), f(G), f(condition), f(geometry), f(v_sig), f(bad_face);
     f(lambda);
@@ -153,7 +157,7 @@ struct Scheme {
   struct ForceSum {
     double mass = 0;
     Vec<Dim> momentum = Vec<Dim>::Zero();
-    double energy = 0;
+    double energy = 0, entropy = 0;
     bool bad = false;
   };
 
@@ -173,7 +177,19 @@ struct Scheme {
     const Vec<Dim> v = f.momentum[i] / m;
     f.W[i][0] = m * s.omega;  // m / V
     f.W[i].template segment<Dim>(1) = v;
-    f.W[i][Dim + 1] = (gas.gamma - 1) * (f.energy[i] - 0.5 * m * v.squaredNorm()) * s.omega;
+    const double thermal = f.energy[i] - 0.5 * m * v.squaredNorm();
+    f.W[i][Dim + 1] = (gas.gamma - 1) * thermal * s.omega;
+    if (options.dual_energy > 0 && f.W[i][0] > 0) {  // (check() reports rho <= 0)
+      // Bryan et al. 1995's switch, with the entropy as the second variable (Ryu et al. 1993):
+      // where the thermal energy is a small fraction of E, E - m v^2 / 2 is dominated by the
+      // rounding and truncation errors of E and m v^2 / 2, so the pressure comes from the
+      // entropy A, exact in adiabatic flow; elsewhere A is set from E (shocks raise it).
+      const double rho_gamma = std::pow(f.W[i][0], gas.gamma);
+      if (thermal < options.dual_energy * f.energy[i])
+        f.W[i][Dim + 1] = f.entropy[i] / m * rho_gamma;
+      else
+        f.entropy[i] = m * f.W[i][Dim + 1] / rho_gamma;
+    }
     f.c[i] = sound_speed(f.W[i]);
     const auto [lo, hi] = eigenvalue_range(s.E);
     const double condition = lo > 0 ? hi / lo : std::numeric_limits<double>::infinity();
@@ -259,7 +275,7 @@ struct Scheme {
   struct Flux {
     double mass = 0;
     Vec<Dim> momentum = Vec<Dim>::Zero();
-    double energy = 0;
+    double energy = 0, entropy = 0;
     bool bad = false;
   };
   using ForceTerm = Flux;
@@ -274,6 +290,7 @@ struct Scheme {
     s.mass += sign * f.mass;
     s.momentum += sign * f.momentum;
     s.energy += sign * f.energy;
+    s.entropy += sign * f.entropy;
   }
 
   void end_force(P& p, std::size_t i, const ForceSum& s) const {
@@ -281,6 +298,7 @@ struct Scheme {
     f.mass_dot[i] = finite_mass ? 0.0 : s.mass;
     f.momentum_dot[i] = s.momentum;
     f.energy_dot[i] = s.energy;
+    f.entropy_dot[i] = s.entropy;
     f.bad_face[i] = s.bad ? 1 : 0;
   }
 
@@ -291,6 +309,7 @@ struct Scheme {
     p.m[i] += dt * f.mass_dot[i];
     f.momentum[i] += dt * f.momentum_dot[i];
     f.energy[i] += dt * f.energy_dot[i];
+    f.entropy[i] += dt * f.entropy_dot[i];
     p.v[i] = f.momentum[i] / p.m[i];
   }
 
@@ -444,6 +463,10 @@ struct Scheme {
     const double s = p.h[a.k] / (p.h[a.k] + p.h[b.k]);
     const Vec<Dim>& v_a = f.v_half[a.k];
     const Vec<Dim> w = v_a + s * (f.v_half[b.k] - v_a);
+    if (!w.allFinite()) {  // a neighbour's non-finite state reached a gradient
+      out.bad = true;
+      return out;
+    }
     const S left = face_state(p, a.k, f.W[b.k], Vec<Dim>(-dx), s, w);
     const S right = face_state(p, b.k, f.W[a.k], dx, 1 - s, w);
     const riemann::State l{left[0], left.template segment<Dim>(1).dot(n), left[Dim + 1]};
@@ -463,6 +486,12 @@ struct Scheme {
     out.mass = area * F.rho;
     out.momentum = area * (F.momentum + F.rho * w);
     out.energy = area * (F.energy + w.dot(F.momentum) + 0.5 * w.squaredNorm() * F.rho);
+    // The mass carries the entropy of its upwind particle (first order: the dual-energy
+    // switch uses it only where the pressure barely matters).
+    if (options.dual_energy > 0) {
+      const std::size_t upwind = out.mass > 0 ? a.k : b.k;
+      out.entropy = out.mass * f.entropy[upwind] / p.m[upwind];
+    }
     return out;
   }
 };

@@ -63,6 +63,7 @@ class Simulation {
       const double pressure = p_.fields.energy[i];
       p_.fields.energy[i] =
           0.5 * p_.m[i] * p_.v[i].squaredNorm() + pressure * p_.fields.volume[i] / (g - 1);
+      p_.fields.entropy[i] = p_.m[i] * pressure / std::pow(p_.fields.W[i][0], g);
     }
     driver_.refresh(p_);
     driver_.density(scheme_, p_);
