@@ -13,6 +13,7 @@
 // there), as SWIFT's HLLC does.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "solver/riemann/detail.hpp"
 
@@ -32,9 +33,23 @@ struct Waves {
   double p_star = 0, p_est = 0;
 };
 
+/// Data whose pressure and velocity jumps are at the rounding level of the data (below 64
+/// eps of the larger pressure and of a_L + a_R). Every estimate of p* then agrees with PVRS
+/// to first order in those jumps, so to that rounding level (Toro 9.3: PVRS linearises
+/// about the mean state; the impedance jumps of a contact enter multiplied by them), and the
+/// nonlinear branches (TRRS's pows, TSRS and the two-shock Newton) are skipped. Uniform
+/// regions of particle and grid flows carry such jumps on almost every face.
+bool rounding_jumps(const State& left, const State& right, const SoundSpeeds& a) {
+  constexpr double tolerance = 64 * std::numeric_limits<double>::epsilon();
+  return std::abs(right.p - left.p) <= tolerance * std::max(left.p, right.p) &&
+         std::abs(right.u - left.u) <= tolerance * (a.left + a.right);
+}
+
 Waves waves(const IdealGas& gas, const State& left, const State& right, const SoundSpeeds& a) {
   Waves k;
-  k.p_est = two_shock_pressure(gas, left, right, adaptive_pressure(gas, left, right, a));
+  k.p_est = rounding_jumps(left, right, a)
+                ? std::max(0.0, pvrs_pressure(left, right, a))
+                : two_shock_pressure(gas, left, right, adaptive_pressure(gas, left, right, a));
   k.s_l = left.u - speed_factor(gas, left, a.left, k.p_est);
   k.s_r = right.u + speed_factor(gas, right, a.right, k.p_est);
   const double m_l = left.rho * (k.s_l - left.u), m_r = right.rho * (k.s_r - right.u);
