@@ -22,6 +22,9 @@
 // and SWIFT do); above degenerate_limit (or with a zero eigenvalue: particles on a line in 2D)
 // the particle is degenerate and check() ends the run unstable. Nothing divides by a
 // singular matrix, so no NaN is ever produced silently.
+// With MeshlessOptions::dual_energy > 0 a particle whose thermal energy E - m v^2 / 2 is below
+// that fraction of E takes its pressure from the entropy m A it carries (end_density; MFV's
+// mass fluxes carry A upwind), not from that difference; E itself is never changed.
 //
 // The driver computes each pair's flux once (the lower index as the left state) and applies
 // it with opposite signs to both particles: mass, momentum and energy are conserved to
