@@ -433,15 +433,15 @@ struct Scheme {
       // The grid limiter on the pair: the gradient's change over the pair vector is the
       // centred slope (d_minus + d_plus) / 2, the pair jump is d_plus.
       const S along = g * to_partner;
-      S step;  // a local, not the returned face: stores and loads of one slot would not forward
+      // The primitive Euler equations in the face frame (prepare_force).
+      const S drift = half_dt * (f.rest_rate[k] + g * w);
+      S predicted;  // filled by component: a packed load of scalar stores would not forward
       for (int c = 0; c < Dim + 2; ++c) {
         const double jump = other[c] - q[c];
         double d = s * grid::limited_slope(limiter, 2 * along[c] - jump, jump);
         if (options.pairwise_limiter) d = pairwise_limit(q[c], other[c], q[c] + d, s) - q[c];
-        step[c] = d;
+        predicted[c] = q[c] + d + drift[c];
       }
-      // The primitive Euler equations in the face frame (prepare_force).
-      const S predicted = q + step + half_dt * (f.rest_rate[k] + g * w);
       if (physical(predicted)) face = predicted;
     }
     face.template segment<Dim>(1) -= w;
@@ -459,6 +459,10 @@ struct Scheme {
     const Vec<Dim> A = face_area(p, a.k, a.W, a.dW, b.k, b.W, b.dW, dx, r);
     // In 1D |A| without the square root: sqrt(fl(A^2)) is |A| exactly (round to nearest).
     const double area = Dim == 1 ? std::abs(A[0]) : A.norm();
+    if (!std::isfinite(area)) {  // a non-finite G or volume: no normal, no face
+      out.bad = true;
+      return out;
+    }
     if (!(area > 0)) return out;
     const Vec<Dim> n = A * (1 / area);  // from a towards b
     // Face between the particles at x_a + s (x_b - x_a), s = h_a / (h_a + h_b), moving with
@@ -472,12 +476,14 @@ struct Scheme {
     }
     const S left = face_state(p, a.k, f.W[b.k], Vec<Dim>(-dx), s, w);
     const S right = face_state(p, b.k, f.W[a.k], dx, 1 - s, w);
+    // Both states are physical (face_state keeps them so) and n is finite: the Riemann
+    // solvers' input checks are skipped.
     const riemann::State l{left[0], left.template segment<Dim>(1).dot(n), left[Dim + 1]};
     const riemann::State rr{right[0], right.template segment<Dim>(1).dot(n), right[Dim + 1]};
     if (finite_mass) {
       // MFM: the face rides on the contact (speed u* in the frame of w): no mass flux, the
       // momentum flux p* n and the work p* (w . n + u*) (Hopkins 2015, sect. 2, MFM).
-      const riemann::Contact star = riemann::contact(solver, gas, l, rr);
+      const riemann::Contact star = riemann::contact_unchecked(solver, gas, l, rr);
       out.momentum = (area * star.p) * n;
       out.energy = area * star.p * (w.dot(n) + star.u);
       return out;
@@ -485,7 +491,8 @@ struct Scheme {
     // MFV: the Godunov flux in the frame of w, boosted back to the lab frame.
     Primitive<Dim> wl{left[0], left.template segment<Dim>(1), left[Dim + 1]};
     Primitive<Dim> wr{right[0], right.template segment<Dim>(1), right[Dim + 1]};
-    const Conserved<Dim> F = riemann::flux<Dim>(solver, gas, wl, wr, n);
+    const Conserved<Dim> F =
+        riemann::with_transverse<Dim>(riemann::flux_unchecked(solver, gas, l, rr), wl, wr, n);
     out.mass = area * F.rho;
     out.momentum = area * (F.momentum + F.rho * w);
     out.energy = area * (F.energy + w.dot(F.momentum) + 0.5 * w.squaredNorm() * F.rho);

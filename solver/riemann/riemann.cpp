@@ -80,6 +80,11 @@ Star solve(Solver solver, const IdealGas& gas, const State& left, const State& r
 
 Contact contact(Solver solver, const IdealGas& gas, const State& left, const State& right) {
   detail::check_states(gas, left, right);
+  return contact_unchecked(solver, gas, left, right);
+}
+
+Contact contact_unchecked(Solver solver, const IdealGas& gas, const State& left,
+                          const State& right) {
   const detail::SoundSpeeds a = detail::sound_speeds(gas, left, right);
   if (detail::has_vacuum(gas, left, right, a)) {
     const Star s = detail::vacuum_star(gas, left, right);

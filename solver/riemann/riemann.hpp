@@ -63,6 +63,11 @@ Star solve(Solver solver, const IdealGas& gas, const State& left, const State& r
 /// their densities and wave speeds, the exact one the pow calls of its rarefactions.
 Contact contact(Solver solver, const IdealGas& gas, const State& left, const State& right);
 
+/// contact() without its input checks, for callers whose states are checked already (the
+/// meshless faces): the same preconditions as flux_unchecked().
+Contact contact_unchecked(Solver solver, const IdealGas& gas, const State& left,
+                          const State& right);
+
 /// Samples the self-similar solution at xi = x / t.
 Sample sample(Solver solver, const IdealGas& gas, const State& left, const State& right,
               const Star& star, double xi);
