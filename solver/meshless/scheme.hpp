@@ -85,8 +85,10 @@ struct Fields : particles::FieldArrays<Fields<Dim>> {
   std::vector<double> condition;
   std::vector<Geometry> geometry;
   std::vector<double> v_sig;
-  std::vector<unsigned char> bad_face;  ///< a first-order face state was unphysical
-  std::vector<Vec<Dim>> lambda;         ///< the face closure's potential (face_closure.hpp)
+  /// W unphysical (prepare_force sets it, for the faces to read), then after the force pass:
+  /// a first-order face state was unphysical
+  std::vector<unsigned char> bad_face;
+  std::vector<Vec<Dim>> lambda;  ///< the face closure's potential (face_closure.hpp)
 
   template <class F>
   void each(F&& f) {
@@ -261,7 +263,7 @@ struct Scheme {
   ///   are rest_rate + grad W w.
   void prepare_force(P& p, std::size_t i) const {
     auto& f = p.fields;
-    f.bad_face[i] = 0;
+    f.bad_face[i] = physical(f.W[i]) ? 0 : 1;
     const S& q = f.W[i];
     const Gradient<Dim>& g = f.grad[i];
     f.v_half[i] = p.v[i] - (half_dt / q[0]) * g.row(Dim + 1).transpose();
@@ -452,7 +454,7 @@ struct Scheme {
   Flux face_flux(const P& p, const Side& a, const Side& b, const Vec<Dim>& dx, double r) const {
     Flux out;
     const auto& f = p.fields;
-    if (!physical(f.W[a.k]) || !physical(f.W[b.k])) {
+    if (f.bad_face[a.k] || f.bad_face[b.k]) {  // prepare_force's test of W
       out.bad = true;
       return out;
     }
