@@ -3,6 +3,9 @@
 add_library(hydro_options INTERFACE)
 target_compile_options(hydro_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
+# No code reads errno after a math call: without this every std::sqrt is the instruction plus
+# a test for a negative argument and a library call to set errno. Results are unchanged.
+target_compile_options(hydro_options INTERFACE -fno-math-errno)
 if(HYDRO_WERROR)
   target_compile_options(hydro_options INTERFACE -Werror)
 endif()
