@@ -83,7 +83,8 @@ struct Flux {
 Flux flux(Solver solver, const IdealGas& gas, const State& left, const State& right);
 
 /// flux() without its input checks, for callers that have checked their states already (the
-/// grid checks every cell and every reconstructed face value): both states must be states
+/// grid checks every cell and every reconstructed face value, the meshless faces keep theirs
+/// physical): both states must be states
 /// flux() accepts (finite; rho > 0 and p > 0, or rho == p == 0) and gamma > 1. The same
 /// solvers as flux(); only the checks are skipped.
 Flux flux_unchecked(Solver solver, const IdealGas& gas, const State& left, const State& right);
@@ -98,16 +99,6 @@ Conserved<Dim> with_transverse(const Flux& f, const Primitive<Dim>& left,
   // Transverse momentum is carried by the mass flux; its kinetic energy by the same flux.
   return {f.mass, f.momentum * n + f.mass * transverse,
           f.energy + 0.5 * f.mass * transverse.squaredNorm()};
-}
-
-/// The multi-dimensional flux through a face of unit normal n: the normal problem is solved
-/// with flux() and the transverse velocity taken from the upwind side of the contact.
-template <int Dim>
-Conserved<Dim> flux(Solver solver, const IdealGas& gas, const Primitive<Dim>& left,
-                    const Primitive<Dim>& right, const Vec<Dim>& n) {
-  const Flux f =
-      flux(solver, gas, {left.rho, left.v.dot(n), left.p}, {right.rho, right.v.dot(n), right.p});
-  return with_transverse(f, left, right, n);
 }
 
 }  // namespace hydro::riemann

@@ -147,7 +147,8 @@ void check_multid_consistency(Solver solver) {
   w.p = 0.6;
   for (int d = 0; d < Dim; ++d) w.v[d] = 0.4 - 0.3 * d;
   const Vec<Dim> n = Vec<Dim>::Constant(1 / std::sqrt(double(Dim)));
-  const Conserved<Dim> f = flux(solver, kAir, w, w, n);
+  const State normal{w.rho, w.v.dot(n), w.p};
+  const Conserved<Dim> f = with_transverse<Dim>(flux(solver, kAir, normal, normal), w, w, n);
   const Conserved<Dim> exact = kAir.flux(w, n);
   const double scale = 4.0;  // |F| is below 4 for these data
   EXPECT_NEAR(f.rho, exact.rho, 64 * kEps * scale);
