@@ -189,11 +189,10 @@ struct Scheme {
       // where the thermal energy is a small fraction of E, E - m v^2 / 2 is dominated by the
       // rounding and truncation errors of E and m v^2 / 2, so the pressure comes from the
       // entropy A, exact in adiabatic flow; elsewhere A is set from E (shocks raise it).
-      const double rho_gamma = std::pow(f.W[i][0], gas.gamma);
       if (thermal < options.dual_energy * f.energy[i])
-        f.W[i][Dim + 1] = f.entropy[i] / m * rho_gamma;
+        f.W[i][Dim + 1] = gas.pressure_from_entropy(f.W[i][0], f.entropy[i] / m);
       else
-        f.entropy[i] = m * f.W[i][Dim + 1] / rho_gamma;
+        f.entropy[i] = m * gas.entropy_function(f.W[i][0], f.W[i][Dim + 1]);
     }
     f.c[i] = sound_speed(f.W[i]);
     const auto [lo, hi] = eigenvalue_range(s.E);

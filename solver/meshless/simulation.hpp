@@ -8,7 +8,6 @@
 // sources by Strang splitting around it (solver/sources). Instantiated per kernel in
 // meshless_1d.cpp, meshless_2d.cpp, meshless_3d.cpp; tests use it directly to watch a run.
 #include <algorithm>
-#include <cmath>
 #include <string>
 
 #include "solver/error.hpp"
@@ -63,7 +62,7 @@ class Simulation {
       const double pressure = p_.fields.energy[i];
       p_.fields.energy[i] =
           0.5 * p_.m[i] * p_.v[i].squaredNorm() + pressure * p_.fields.volume[i] / (g - 1);
-      p_.fields.entropy[i] = p_.m[i] * pressure / std::pow(p_.fields.W[i][0], g);
+      p_.fields.entropy[i] = p_.m[i] * scheme_.gas.entropy_function(p_.fields.W[i][0], pressure);
     }
     driver_.refresh(p_);
     driver_.density(scheme_, p_);

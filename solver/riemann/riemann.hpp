@@ -84,9 +84,8 @@ Flux flux(Solver solver, const IdealGas& gas, const State& left, const State& ri
 
 /// flux() without its input checks, for callers that have checked their states already (the
 /// grid checks every cell and every reconstructed face value, the meshless faces keep theirs
-/// physical): both states must be states
-/// flux() accepts (finite; rho > 0 and p > 0, or rho == p == 0) and gamma > 1. The same
-/// solvers as flux(); only the checks are skipped.
+/// physical): both states must be states flux() accepts (finite; rho > 0 and p > 0, or
+/// rho == p == 0) and gamma > 1. The same solvers as flux(); only the checks are skipped.
 Flux flux_unchecked(Solver solver, const IdealGas& gas, const State& left, const State& right);
 
 /// The multi-dimensional flux through a face of unit normal n from the flux f of the
