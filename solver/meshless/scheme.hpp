@@ -429,21 +429,25 @@ struct Scheme {
     const auto& f = p.fields;
     const S& q = f.W[k];
     const Gradient<Dim>& g = f.grad[k];
-    S face = q;
-    if (f.geometry[k] != Geometry::degenerate) {
+    S face;
+    if (f.geometry[k] == Geometry::degenerate) {
+      face = q;
+    } else {
       // The grid limiter on the pair: the gradient's change over the pair vector is the
       // centred slope (d_minus + d_plus) / 2, the pair jump is d_plus.
       const S along = g * to_partner;
       // The primitive Euler equations in the face frame (prepare_force).
       const S drift = half_dt * (f.rest_rate[k] + g * w);
-      S predicted;  // filled by component: a packed load of scalar stores would not forward
+      // Written by component into the result, not copied whole from a temporary: a packed
+      // load of scalar stores does not forward, and perf put a fifth of face_state's time on
+      // such a copy.
       for (int c = 0; c < Dim + 2; ++c) {
         const double jump = other[c] - q[c];
         double d = s * grid::limited_slope(limiter, 2 * along[c] - jump, jump);
         if (options.pairwise_limiter) d = pairwise_limit(q[c], other[c], q[c] + d, s) - q[c];
-        predicted[c] = q[c] + d + drift[c];
+        face[c] = q[c] + d + drift[c];
       }
-      if (physical(predicted)) face = predicted;
+      if (!physical(face)) face = q;
     }
     face.template segment<Dim>(1) -= w;
     return face;
