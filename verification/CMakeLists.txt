@@ -50,6 +50,22 @@ hydro_command_test(hydro_riemann_time_not_positive 2
 hydro_command_test(hydro_riemann_unknown_solver 2 ARGS riemann ${sod} --solver roe
                    STDERR "^hydro: unknown riemann solver 'roe' \\(known: exact, hllc, trrs, tsrs\\)\n$")
 
+# Bit-identity of final states: every run of the two sweeps below against the hashes in
+# tests/state_hashes.txt (a change of structure must not change them; after a deliberate
+# change of results, ci/record-state-hashes rewrites the file).
+foreach(spec "sod|--kernels;all" "sod-2d-particles|")
+  string(REPLACE "|" ";" parts "${spec}")
+  list(GET parts 0 case)
+  list(SUBLIST parts 1 -1 args)
+  add_test(NAME verify_state_hashes_${case}
+           COMMAND ${CMAKE_COMMAND} -DVERIFY=$<TARGET_FILE:verify> -DCASE=${case} "-DARGS=${args}"
+                   -DOUT=${PROJECT_BINARY_DIR}/verify-hashes
+                   -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/tests/state_hashes.txt
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_state_hashes.cmake)
+  set_tests_properties(verify_state_hashes_${case} PROPERTIES LABELS verification
+                       ENVIRONMENT OMP_WAIT_POLICY=passive)
+endforeach()
+
 # Every case end to end: its [quick] sweep in the default run (label verification), and its
 # full sweep (label full; all finish in about a minute on 2 cores, so ci/test runs them too).
 file(GLOB case_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)

@@ -32,6 +32,7 @@ struct RunRecord {
   double peak_rss_mb = 0;       ///< the process's peak resident set (shared with other jobs)
   std::size_t state_bytes = 0;  ///< bytes of the final snapshot's arrays
   std::size_t particles = 0;    ///< particles or cells of the final state
+  std::string state_hash;       ///< runner.hpp state_hash() of the final state
   std::map<Field, Norms> errors;
   /// (front of the run - front of the reference) / (box / resolution), when measured.
   std::optional<double> front_offset_cells;

@@ -60,6 +60,7 @@ json to_json(const RunRecord& r) {
   j["peak_rss_mb"] = number(r.peak_rss_mb);
   j["state_mb"] = number(static_cast<double>(r.state_bytes) / (1024.0 * 1024.0));
   j["state_bytes"] = r.state_bytes;
+  j["state_hash"] = r.state_hash;
   j["snapshot"] = r.snapshot;
   if (!r.formulation.empty()) {
     j["formulation"] = r.formulation;
@@ -108,6 +109,7 @@ RunRecord record_from_json(const json& j) {
     r.cpu_s = number_of(j.at("cpu_s"));
     r.peak_rss_mb = number_of(j.at("peak_rss_mb"));
     r.state_bytes = j.at("state_bytes").get<std::size_t>();
+    r.state_hash = j.value("state_hash", "");
     r.snapshot = j.at("snapshot").get<std::string>();
     if (j.contains("formulation")) {
       r.formulation = j.at("formulation").get<std::string>();

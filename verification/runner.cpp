@@ -1,6 +1,7 @@
 #include "verification/runner.hpp"
 
 #include "verification/converged.hpp"
+#include "verification/fnv1a.hpp"
 
 #include <sys/resource.h>
 
@@ -42,7 +43,25 @@ std::size_t state_bytes(const Snapshot& s) {
          s.ids.size() * sizeof(long long);
 }
 
+template <class T>
+void add(Fnv1a& hash, const std::vector<T>& data) {
+  hash.add({reinterpret_cast<const unsigned char*>(data.data()), data.size() * sizeof(T)});
+}
+
 }  // namespace
+
+std::string state_hash(const Snapshot& s) {
+  Fnv1a h;
+  add(h, s.coordinates);
+  add(h, s.velocities);
+  add(h, s.masses);
+  add(h, s.densities);
+  add(h, s.internal_energies);
+  add(h, s.pressures);
+  add(h, s.smoothing_lengths);
+  add(h, s.ids);
+  return h.hex();
+}
 
 RunRecord run_point(const Case& c, const SweepPoint& point, const Scheme& scheme,
                     const Reference& reference, int threads, bool process_cpu, Snapshot* snapshot) {
@@ -77,6 +96,7 @@ RunRecord run_point(const Case& c, const SweepPoint& point, const Scheme& scheme
   rec.parameters = result.parameters;
   rec.particles = result.final.size();
   rec.state_bytes = state_bytes(result.final);
+  rec.state_hash = state_hash(result.final);
   if (rec.status == Status::ok && rec.wall_s > c.limits.wall_seconds) {
     rec.status = Status::failed;
     rec.reason = "timed out after " + std::to_string(rec.wall_s) +

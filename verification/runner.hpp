@@ -5,6 +5,7 @@
 // crash of the sweep. Results land in their point's slot, so they do not depend on --jobs.
 #include <functional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "verification/measures.hpp"
@@ -36,6 +37,11 @@ using OnFinished = std::function<void(std::size_t index, RunRecord& record, cons
 /// order of `points`.
 std::vector<RunRecord> run_points(const Case& c, std::span<const SweepPoint> points,
                                   const Scheme& scheme, int jobs, const OnFinished& on_finished);
+
+/// FNV-1a 64 of the final state's arrays (coordinates, velocities, masses, densities, internal
+/// energies, pressures, smoothing lengths, ids, in that order), as 16 hex digits: equal hashes
+/// mean bit-identical states (on one platform).
+std::string state_hash(const Snapshot& s);
 
 /// Hardware threads of this machine (at least 1).
 int hardware_cores();

@@ -117,6 +117,33 @@ TEST(Runner, CostAndErrorsOfAnOkRun) {
   EXPECT_DOUBLE_EQ(r.errors.at(Field::p).L1, 0.0);
 }
 
+TEST(Runner, StateHashIsFnv1aOfEveryArray) {
+  // FNV-1a 64 of no bytes is its offset basis.
+  EXPECT_EQ(state_hash(Snapshot{}), "cbf29ce484222325");
+  Snapshot a;
+  a.coordinates = {{0.25, 0, 0}, {0.75, 0, 0}};
+  a.velocities = {{0, 0, 0}, {0, 0, 0}};
+  a.masses = {0.5, 0.5};
+  a.densities = a.internal_energies = a.pressures = a.smoothing_lengths = {1, 1};
+  a.ids = {0, 1};
+  const std::string h = state_hash(a);
+  EXPECT_EQ(state_hash(a), h);
+  // One bit of any array changes it.
+  for (auto field : {&Snapshot::masses, &Snapshot::densities, &Snapshot::internal_energies,
+                     &Snapshot::pressures, &Snapshot::smoothing_lengths}) {
+    Snapshot b = a;
+    double& x = (b.*field)[1];
+    x = std::nextafter(x, 2.0);
+    EXPECT_NE(state_hash(b), h);
+  }
+  Snapshot moved = a;
+  moved.coordinates[0][0] = std::nextafter(0.25, 1.0);
+  EXPECT_NE(state_hash(moved), h);
+  Snapshot renumbered = a;
+  renumbered.ids = {1, 0};
+  EXPECT_NE(state_hash(renumbered), h);
+}
+
 TEST(Verify, JobsOneAndTwoGiveIdenticalResults) {
   const Case c = load_case(valid);
   const Scheme s = [&](const RunConfig& cfg) { return fake_scheme(cfg, c); };

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdint>
 #include <set>
 #include <sstream>
 
 #include "solver/particles/smoothing_length.hpp"
+#include "verification/fnv1a.hpp"
 
 namespace hydro::verification {
 
@@ -194,14 +194,9 @@ std::string run_id(const Case& c, const MethodChoice& ch) {
   text += "limits=" + number(c.limits.wall_seconds) + "," + std::to_string(c.limits.max_steps) +
           "," + number(c.limits.min_dt_fraction) + "\n";
   text += "choice=" + label(ch) + "\n";
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char ch8 : text) {
-    h ^= ch8;
-    h *= 1099511628211ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  Fnv1a h;
+  h.add(text);
+  return h.hex();
 }
 
 }  // namespace hydro::verification

@@ -1,0 +1,73 @@
+# Runs `verify --case CASE ARGS --quick` and compares the state_hash of every run's final
+# state with the recorded ones in EXPECTED (lines "case<TAB>configuration<TAB>hash"): a
+# change of structure must leave every final state bit-identical. With -DRECORD=ON it
+# rewrites this case's lines of EXPECTED instead (after a deliberate change of results).
+# Usage: cmake -DVERIFY=... -DCASE=sod -DARGS="--kernels;all" -DOUT=dir -DEXPECTED=file
+#              [-DRECORD=ON] -P check_state_hashes.cmake
+foreach(var VERIFY CASE OUT EXPECTED)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "check_state_hashes: -D${var}=... is required")
+  endif()
+endforeach()
+
+execute_process(COMMAND ${VERIFY} --case ${CASE} ${ARGS} --quick --no-report --fresh --jobs 2
+                        --out ${OUT}
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "verify --case ${CASE} exited with ${status}:\n${err}")
+endif()
+file(READ ${OUT}/${CASE}/results.json results)
+
+# One line per run: the configuration as results.json names it (null for unused axes).
+set(lines "")
+string(JSON runs LENGTH "${results}" runs)
+math(EXPR last "${runs} - 1")
+foreach(i RANGE ${last})
+  set(config "")
+  foreach(key method kernel eta riemann limiter cfl resolution)
+    string(JSON value GET "${results}" runs ${i} ${key})
+    string(JSON type TYPE "${results}" runs ${i} ${key})
+    if(type STREQUAL "NULL")
+      set(value "-")
+    endif()
+    string(APPEND config " ${value}")
+  endforeach()
+  string(STRIP "${config}" config)
+  string(JSON hash GET "${results}" runs ${i} state_hash)
+  list(APPEND lines "${CASE}\t${config}\t${hash}")
+endforeach()
+
+set(recorded "")
+if(EXISTS ${EXPECTED})
+  file(STRINGS ${EXPECTED} recorded)
+endif()
+if(RECORD)
+  list(FILTER recorded EXCLUDE REGEX "^${CASE}\t")
+  list(APPEND recorded ${lines})
+  list(SORT recorded)
+  list(JOIN recorded "\n" text)
+  file(WRITE ${EXPECTED} "${text}\n")
+  list(LENGTH lines n)
+  message(STATUS "recorded ${n} state hashes of ${CASE} in ${EXPECTED}")
+  return()
+endif()
+
+list(FILTER recorded INCLUDE REGEX "^${CASE}\t")
+set(failures "")
+foreach(line ${lines})
+  string(REGEX REPLACE "\t[0-9a-f]+$" "" config "${line}")
+  list(FIND recorded "${line}" found)
+  if(found EQUAL -1)
+    list(APPEND failures "${config}")
+  endif()
+endforeach()
+list(LENGTH lines n)
+list(LENGTH recorded m)
+if(NOT n EQUAL m)
+  list(APPEND failures "${n} runs against ${m} recorded")
+endif()
+if(failures)
+  list(JOIN failures "\n  " text)
+  message(FATAL_ERROR "state hashes of ${CASE} differ from ${EXPECTED}:\n  ${text}")
+endif()
+message(STATUS "${n} final states of ${CASE} bit-identical to the recorded ones")
