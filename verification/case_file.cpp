@@ -13,6 +13,8 @@
 #include <sstream>
 #include <toml.hpp>
 
+#include "solver/kernels/by_name.hpp"
+
 namespace hydro::verification {
 
 namespace {
@@ -639,9 +641,10 @@ bool is_advection(Method m) {
 
 std::string kernel_of(Table& t, const Value& v, std::string_view k) {
   const std::string s = t.string_of(v, k);
-  if (std::find(kernel_names.begin(), kernel_names.end(), s) == kernel_names.end()) {
+  const auto names = kernels::names();
+  if (std::find(names.begin(), names.end(), s) == names.end()) {
     std::string known;
-    for (auto n : kernel_names) known += (known.empty() ? "" : ", ") + std::string(n);
+    for (auto n : names) known += (known.empty() ? "" : ", ") + std::string(n);
     t.fail(v, k, "unknown kernel '" + s + "' (known: " + known + ")");
   }
   return s;

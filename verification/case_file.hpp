@@ -87,11 +87,6 @@ enum class Norm { L1, L2, Linf };
 inline constexpr NameTable<Norm, 3> norm_names{
     {{"L1", Norm::L1}, {"L2", Norm::L2}, {"Linf", Norm::Linf}}};
 
-/// The six kernel names of DESIGN.md (kernels chosen by name at run time).
-inline constexpr std::array<std::string_view, 6> kernel_names{"cubic-spline",   "quartic-spline",
-                                                              "quintic-spline", "wendland-c2",
-                                                              "wendland-c4",    "wendland-c6"};
-
 /// The axes of a sweep; an empty axis in a [quick] override means "as in [sweep]".
 struct SweepAxes {
   std::vector<int> resolution;

@@ -5,7 +5,7 @@
 #include <set>
 #include <sstream>
 
-#include "solver/particles/smoothing_length.hpp"
+#include "solver/kernels/by_name.hpp"
 #include "verification/fnv1a.hpp"
 
 namespace hydro::verification {
@@ -100,6 +100,7 @@ void parse_axis_option(SweepAxes& axes, const std::string& option, const std::st
     axes.method = names(method_names, option, list, "method", false);
   } else if (option == "--kernels") {
     axes.kernel.clear();
+    const auto kernel_names = kernels::names();
     for (const auto& k : list == "all"
                              ? std::vector<std::string>(kernel_names.begin(), kernel_names.end())
                              : split(list)) {
@@ -149,10 +150,10 @@ std::vector<SweepPoint> expand(const Case& c, const SweepOverrides& overrides) {
     const std::vector<Limiter> limiters = r.limiter ? a.limiter : std::vector{defaults.limiter};
     for (const auto& k : kernels) {
       // No eta given: each kernel's own default (a lattice density error below 1e-3).
-      const std::vector<double> etas =
-          !r.kernel       ? std::vector{defaults.eta}
-          : a.eta.empty() ? std::vector{particles::default_eta(k, c.scene.dimension)}
-                          : a.eta;
+      const std::vector<double> etas = !r.kernel ? std::vector{defaults.eta}
+                                       : a.eta.empty()
+                                           ? std::vector{kernels::default_eta(k, c.scene.dimension)}
+                                           : a.eta;
       for (double eta : etas)
         for (auto rs : solvers)
           for (auto lim : limiters)

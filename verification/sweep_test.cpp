@@ -1,6 +1,7 @@
 // Sweep expansion: Cartesian product, axes a method does not use collapsed, overrides, ids.
 #include "verification/sweep.hpp"
 
+#include "solver/kernels/by_name.hpp"
 #include "solver/particles/smoothing_length.hpp"
 
 #include <gtest/gtest.h>
@@ -74,7 +75,7 @@ TEST(Sweep, MethodTablesReplaceTheGeneralAxesForTheirMethod) {
   EXPECT_EQ(full[3].choice.resolution, 8);
   EXPECT_EQ(full[4].choice.resolution, 12);
   EXPECT_EQ(full[4].choice.kernel, "wendland-c4");
-  EXPECT_EQ(full[4].choice.eta, particles::default_eta("wendland-c4", 1));
+  EXPECT_EQ(full[4].choice.eta, kernels::default_eta("wendland-c4", 1));
   // --quick: [quick] for the grid, [quick.sph] for SPH.
   SweepOverrides o;
   o.quick = true;

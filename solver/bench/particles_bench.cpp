@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "solver/kernels/by_name.hpp"
 #include "solver/kernels/kernels.hpp"
 #include "solver/particles/cell_grid.hpp"
 #include "solver/particles/neighbour_lists.hpp"
@@ -22,7 +23,7 @@ using Kern = kernels::CubicSpline<Dim>;
 
 template <int Dim>
 double bench_eta() {
-  return eta_from_neighbours(Dim, Kern<Dim>::Gamma, Dim == 2 ? 20.0 : 50.0);
+  return kernels::eta_from_neighbours(Dim, Kern<Dim>::Gamma, Dim == 2 ? 20.0 : 50.0);
 }
 
 /// Random particles in cell order with their converged smoothing lengths.

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <random>
 
+#include "solver/kernels/by_name.hpp"
 #include "solver/particles/driver.hpp"
 #include "solver/particles/smoothing_length.hpp"
 #include "solver/sph/scheme.hpp"
@@ -30,8 +31,8 @@ struct Setup {
 
   static particles::DriverOptions options() {
     particles::DriverOptions o;
-    o.eta = Dim == 3 ? particles::eta_from_neighbours(3, K::Gamma, 50)
-                     : particles::default_eta(K::name, Dim);
+    o.eta = Dim == 3 ? kernels::eta_from_neighbours(3, K::Gamma, 50)
+                     : kernels::default_eta(K::name, Dim);
     return o;
   }
   static particles::Domain<Dim> domain() {
@@ -122,7 +123,7 @@ void sod_run(benchmark::State& state, const char* kernel) {
   c.choice.method = Method::sph;
   c.choice.kernel = kernel;
   c.choice.resolution = 5120;
-  c.choice.eta = particles::default_eta(kernel, 1);
+  c.choice.eta = kernels::default_eta(kernel, 1);
   c.choice.cfl = 0.3;
   long long particle_steps = 0;
   for (auto _ : state) {

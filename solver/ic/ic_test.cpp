@@ -8,6 +8,8 @@
 #include <numbers>
 
 #include "solver/error.hpp"
+#include "solver/kernels/by_name.hpp"
+#include "solver/kernels/kernel_checks.hpp"
 #include "solver/kernels/kernels.hpp"
 #include "solver/particles/cell_grid.hpp"
 #include "solver/particles/smoothing_length.hpp"
@@ -42,7 +44,7 @@ double lattice_root(std::string_view kernel, int nu, double eta) {
   double lo = 0.5 * eta, hi = 2 * eta;
   for (int it = 0; it < 200; ++it) {
     const double mid = 0.5 * (lo + hi);
-    const double g = std::pow(mid, nu) * (1 + particles::lattice_density_error(kernel, nu, mid));
+    const double g = std::pow(mid, nu) * (1 + kernels::lattice_density_error(kernel, nu, mid));
     (g < std::pow(eta, nu) ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
@@ -71,10 +73,10 @@ TYPED_TEST(RiemannIcTest, DensityMatchesBothStatesAwayFromTheInterface) {
   const Snapshot s = riemann(Dim, box, problem, resolution, 1.4);
   // Equal masses.
   for (double m : s.masses) ASSERT_EQ(m, s.masses[0]);
-  const double eta = particles::default_eta(K::name, Dim);
+  const double eta = kernels::default_eta(K::name, Dim);
   std::vector<double> h;
   const auto rho = sph_densities<K>(s, eta, &h);
-  const double e = particles::lattice_density_error(K::name, Dim, lattice_root(K::name, Dim, eta));
+  const double e = kernels::lattice_density_error(K::name, Dim, lattice_root(K::name, Dim, eta));
   std::size_t checked[2] = {0, 0};
   for (std::size_t i = 0; i < s.size(); ++i) {
     const double x = s.coordinates[i][0];
@@ -97,9 +99,9 @@ TEST(RiemannIc, InterfaceDensityIsMonotoneWithoutABlip) {
   sod.left = {1.0, {0, 0, 0}, 1.0};
   sod.right = {0.125, {0, 0, 0}, 0.1};
   const Snapshot s = riemann(1, {1, 1, 1}, sod, 400, 1.4);
-  const double eta = particles::default_eta("cubic-spline", 1);
+  const double eta = kernels::default_eta("cubic-spline", 1);
   const auto rho = sph_densities<CubicSpline<1>>(s, eta, nullptr);
-  const double e = particles::lattice_density_error("cubic-spline", 1, eta);
+  const double e = kernels::lattice_density_error("cubic-spline", 1, eta);
   std::vector<std::pair<double, double>> profile;
   for (std::size_t i = 0; i < s.size(); ++i)
     if (s.coordinates[i][0] > 0.3 && s.coordinates[i][0] < 0.7)
@@ -144,7 +146,7 @@ TEST(SoundWaveIc, DensityPerturbationMatchesTheAmplitudeToSecondOrder) {
   SoundWaveIC wave;
   wave.amplitude = 1e-3;
   const Scene scene = scene_of(1, {1, 1, 1}, wave);
-  const double eta = particles::default_eta("cubic-spline", 1);
+  const double eta = kernels::default_eta("cubic-spline", 1);
   const double k = 2 * std::numbers::pi;
   double previous = 0;
   for (int n : {50, 100, 200}) {

@@ -13,6 +13,7 @@
 
 #include "solver/error.hpp"
 #include "solver/ic/ic.hpp"
+#include "solver/kernels/by_name.hpp"
 #include "solver/kernels/registry.hpp"
 #include "solver/particles/cell_grid.hpp"
 #include "solver/particles/neighbour_lists.hpp"
@@ -102,8 +103,8 @@ class Relaxation {
         rho_(rho),
         o_(o),
         mass_(mass),
-        eta_(o.eta.value_or(particles::default_eta(K::name, D))),
-        n_ngb_(particles::neighbours_from_eta(D, K::Gamma, eta_)),
+        eta_(o.eta.value_or(kernels::default_eta(K::name, D))),
+        n_ngb_(kernels::neighbours_from_eta(D, K::Gamma, eta_)),
         grid_(make_domain(box), particles::GridOptions{}),
         rng_(o.seed) {
     const std::size_t n = points.size();

@@ -9,6 +9,7 @@
 
 #include "solver/error.hpp"
 #include "solver/ic/ic.hpp"
+#include "solver/kernels/by_name.hpp"
 #include "solver/kernels/kernels.hpp"
 #include "solver/particles/smoothing_length.hpp"
 
@@ -65,7 +66,7 @@ void expect_glass_beats_poisson(std::size_t count) {
   using K = kernels::CubicSpline<Dim>;
   RelaxReport r;
   const Snapshot g = glass(Dim, {1, 1, 1}, count, unit, gamma, 7, {}, &r);
-  const double sigma = poisson_noise<K>(particles::default_eta(K::name, Dim));
+  const double sigma = poisson_noise<K>(kernels::default_eta(K::name, Dim));
   const double start = r.history.front().second;
   EXPECT_LT(r.mean_density_error, 0.1 * sigma) << "sigma_P " << sigma;
   EXPECT_LT(r.mean_density_error, 0.1 * start) << "random start " << start;
@@ -184,7 +185,7 @@ TEST(Relax, GaussianBumpReachesTheDensityTolerance) {
   EXPECT_LT(r.mean_density_error, o.density_tolerance);
   EXPECT_GT(r.history.front().second, 2 * o.density_tolerance);  // the start was far off
   const double centre = bump.rho0 * (1 + bump.amplitude);
-  const double h = particles::default_eta("cubic-spline", 2) * std::sqrt(r.mass / centre);
+  const double h = kernels::default_eta("cubic-spline", 2) * std::sqrt(r.mass / centre);
   const double laplacian = 2 * bump.rho0 * bump.amplitude / (bump.sigma * bump.sigma);
   EXPECT_LT(h * h / 8 * laplacian / centre, 0.25 * o.density_tolerance);
   const double edge = std::erf(0.5 / (std::sqrt(2.0) * bump.sigma));

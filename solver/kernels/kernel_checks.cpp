@@ -161,12 +161,6 @@ double lattice_bound(double eta) {
   return 2 * tv / 8;
 }
 
-/// Calls f.template operator()<K>() for the kernel named `kernel` in dimension `dim`.
-template <class F>
-decltype(auto) with_kernel_in(std::string_view kernel, int dim, F&& f) {
-  return with_dimension(dim, [&]<int D>() { return with_kernel<D>(kernel, f); });
-}
-
 }  // namespace
 
 double derivative_tolerance() {

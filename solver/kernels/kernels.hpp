@@ -15,6 +15,7 @@
 #include <numbers>
 #include <string_view>
 
+#include "solver/choices.hpp"
 #include "solver/gas/ideal_gas.hpp"
 
 namespace hydro::kernels {
@@ -50,7 +51,10 @@ constexpr double inverse_pi_power(int nu) {
 }  // namespace detail
 
 /// What a kernel type provides; checked by the compiler wherever a scheme takes one.
-/// `knots` are the interior break points of w in (0, 1); `smoothness` is m of "w is C^m".
+/// `knots` are the interior break points of w in (0, 1); `smoothness` is m of "w is C^m";
+/// `default_eta` is the eta a sweep uses when it names none: the smallest eta >= 1.2 on a
+/// 0.01 grid whose cubic-lattice density error (kernels::lattice_density_error) stays below
+/// 1e-3 over [eta - 0.02, eta + 0.02] (smoothing_length_test checks the rule for every kernel).
 template <class K>
 concept Kernel = requires(double q) {
   { K::name } -> std::convertible_to<std::string_view>;
@@ -58,6 +62,7 @@ concept Kernel = requires(double q) {
   { K::C } -> std::convertible_to<double>;
   { K::Gamma } -> std::convertible_to<double>;
   { K::smoothness } -> std::convertible_to<int>;
+  { K::default_eta } -> std::convertible_to<double>;
   { K::knots.size() } -> std::convertible_to<std::size_t>;
   { K::w(q) } -> std::same_as<double>;
   { K::dw_dq(q) } -> std::same_as<double>;
@@ -76,6 +81,7 @@ struct CubicSpline {
                                   : Nu == 2 ? detail::sqrt_ratio(98, 31)
                                             : detail::sqrt_ratio(10, 3);
   static constexpr int smoothness = 2;
+  static constexpr double default_eta = Nu == 1 ? 1.20 : Nu == 2 ? 1.31 : 1.56;
   static constexpr std::array<double, 1> knots{0.5};
   static constexpr double w(double q) {
     using detail::truncated_power;
@@ -100,6 +106,7 @@ struct QuarticSpline {
                                   : Nu == 2 ? detail::sqrt_ratio(38150, 9759)
                                             : detail::sqrt_ratio(375, 92);
   static constexpr int smoothness = 3;
+  static constexpr double default_eta = 1.20;
   static constexpr std::array<double, 2> knots{0.2, 0.6};
   static constexpr double w(double q) {
     using detail::truncated_power;
@@ -126,6 +133,7 @@ struct QuinticSpline {
                                   : Nu == 2 ? detail::sqrt_ratio(12906, 2771)
                                             : detail::sqrt_ratio(135, 28);
   static constexpr int smoothness = 4;
+  static constexpr double default_eta = 1.20;
   static constexpr std::array<double, 2> knots{1.0 / 3, 2.0 / 3};
   static constexpr double w(double q) {
     using detail::truncated_power;
@@ -152,6 +160,7 @@ struct WendlandC2 {
                                   : Nu == 2 ? detail::sqrt_ratio(18, 5)
                                             : detail::sqrt_ratio(15, 4);
   static constexpr int smoothness = 2;
+  static constexpr double default_eta = Nu == 1 ? 2.07 : Nu == 2 ? 2.27 : 1.95;
   static constexpr std::array<double, 0> knots{};
   static constexpr double w(double q) {
     using detail::truncated_power;
@@ -182,6 +191,7 @@ struct WendlandC4 {
                                   : Nu == 2 ? detail::sqrt_ratio(33, 7)
                                             : detail::sqrt_ratio(39, 8);
   static constexpr int smoothness = 4;
+  static constexpr double default_eta = Nu == 1 ? 1.49 : Nu == 2 ? 1.64 : 1.54;
   static constexpr std::array<double, 0> knots{};
   static constexpr double w(double q) {
     using detail::truncated_power;
@@ -212,6 +222,7 @@ struct WendlandC6 {
                                   : Nu == 2 ? detail::sqrt_ratio(35, 6)
                                             : detail::sqrt_ratio(6, 1);
   static constexpr int smoothness = 6;
+  static constexpr double default_eta = Nu == 1 ? 1.36 : Nu == 2 ? 1.44 : 1.42;
   static constexpr std::array<double, 0> knots{};
   static constexpr double w(double q) {
     using detail::truncated_power;
@@ -228,6 +239,20 @@ struct WendlandC6 {
       return -22 * q * (1 + q * (7 + 16 * q)) * truncated_power<7>(1, q);
   }
 };
+
+/// A list of kernel templates (each templated on the dimension); at<Dim> is the list of their
+/// types in dimension Dim, for with_kernel (registry.hpp).
+template <template <int> class... Ks>
+struct KernelList {
+  static constexpr std::size_t size = sizeof...(Ks);
+  template <int Dim>
+  using at = TypeList<Ks<Dim>...>;
+};
+
+/// Every kernel, in the order `hydro kernels`, `--kernels all` and the reports use. A new
+/// kernel: its type above and one entry here.
+using AllKernels =
+    KernelList<CubicSpline, QuarticSpline, QuinticSpline, WendlandC2, WendlandC4, WendlandC6>;
 
 /// W(r, h) = C / H^nu w(r / H) with H = Gamma h (seed eq. 24).
 template <Kernel K>

@@ -9,19 +9,16 @@
 #include <string>
 #include <utility>
 
+#include "solver/kernels/by_name.hpp"
 #include "solver/kernels/kernel_checks.hpp"
 #include "solver/kernels/kernels.hpp"
 #include "solver/kernels/registry.hpp"
+#include "solver/kernels/test_types.hpp"
 
 namespace hydro::kernels {
 namespace {
 
 constexpr double eps = std::numeric_limits<double>::epsilon();
-
-/// All (kernel, dimension) pairs of the registry as gtest types.
-template <template <int> class... Ks>
-auto all_pairs(KernelList<Ks...>) -> ::testing::Types<Ks<1>..., Ks<2>..., Ks<3>...>;
-using Pairs = decltype(all_pairs(AllKernels{}));
 
 struct PairName {
   template <class K>
@@ -34,20 +31,17 @@ struct PairName {
 
 template <class K>
 class KernelTest : public ::testing::Test {};
-TYPED_TEST_SUITE(KernelTest, Pairs, PairName);
+TYPED_TEST_SUITE(KernelTest, EveryKernel, PairName);
 
-/// Gamma = H/h as printed in Table 1 of the seed (6 decimals).
-double table_gamma(std::string_view kernel, int dim) {
-  static const std::map<std::string_view, std::array<double, 3>> table{
-      {"cubic-spline", {1.732051, 1.778002, 1.825742}},
-      {"quartic-spline", {1.936492, 1.977173, 2.018932}},
-      {"quintic-spline", {2.121321, 2.158131, 2.195775}},
-      {"wendland-c2", {1.620185, 1.897367, 1.936492}},
-      {"wendland-c4", {1.936492, 2.171239, 2.207940}},
-      {"wendland-c6", {2.207940, 2.415230, 2.449490}},
-  };
-  return table.at(kernel)[static_cast<std::size_t>(dim - 1)];
-}
+/// Gamma = H/h as printed in Table 1 of the seed (6 decimals), dimensions 1, 2, 3.
+const std::map<std::string_view, std::array<double, 3>> table_1_gamma{
+    {"cubic-spline", {1.732051, 1.778002, 1.825742}},
+    {"quartic-spline", {1.936492, 1.977173, 2.018932}},
+    {"quintic-spline", {2.121321, 2.158131, 2.195775}},
+    {"wendland-c2", {1.620185, 1.897367, 1.936492}},
+    {"wendland-c4", {1.936492, 2.171239, 2.207940}},
+    {"wendland-c6", {2.207940, 2.415230, 2.449490}},
+};
 
 /// Table 1 entries that differ from sqrt(nu / (4 <q^2>)), the exact value of Dehnen & Aly's
 /// own definition h = 2 sigma, by more than half a unit of their last digit (exact values in
@@ -58,17 +52,21 @@ bool table_misprint(std::string_view kernel, int dim) {
          (dim == 2 && (kernel == "wendland-c4" || kernel == "wendland-c6"));
 }
 
-TYPED_TEST(KernelTest, GammaMatchesTable1WithinItsRounding) {
-  using K = TypeParam;
-  const double printed = table_gamma(K::name, K::dimension);
-  const double half_unit = 5e-7;  // half a unit in the 6th decimal
-  if (table_misprint(K::name, K::dimension)) {
-    // The misprint is asserted, so a change to either side shows up here.
-    EXPECT_GT(std::abs(K::Gamma - printed), half_unit);
-    EXPECT_LT(std::abs(K::Gamma - printed), 4 * half_unit);
-  } else {
-    EXPECT_LE(std::abs(K::Gamma - printed), half_unit);
-  }
+TEST(KernelConstants, GammaMatchesTable1WithinItsRounding) {
+  ASSERT_EQ(table_1_gamma.size(), 6u);
+  for (const auto& [kernel, printed_by_dim] : table_1_gamma)
+    for (int dim = 1; dim <= 3; ++dim) {
+      const double gamma = gamma_of(kernel, dim);
+      const double printed = printed_by_dim[static_cast<std::size_t>(dim - 1)];
+      const double half_unit = 5e-7;  // half a unit in the 6th decimal
+      if (table_misprint(kernel, dim)) {
+        // The misprint is asserted, so a change to either side shows up here.
+        EXPECT_GT(std::abs(gamma - printed), half_unit) << kernel << " " << dim << "D";
+        EXPECT_LT(std::abs(gamma - printed), 4 * half_unit) << kernel << " " << dim << "D";
+      } else {
+        EXPECT_LE(std::abs(gamma - printed), half_unit) << kernel << " " << dim << "D";
+      }
+    }
 }
 
 TEST(KernelConstants, CompileTimeRootAgreesWithStdSqrt) {
@@ -190,11 +188,11 @@ TYPED_TEST(KernelTest, LatticeDensitySumConvergesWithEta) {
 
 TEST(KernelChecks, AllPairsInRegistryOrder) {
   const std::vector<KernelCheck> rows = check_all_kernels();
-  ASSERT_EQ(rows.size(), 18u);
-  EXPECT_EQ(rows[0].kernel, "cubic-spline");
-  EXPECT_EQ(rows[0].dimension, 1);
-  EXPECT_EQ(rows[17].kernel, "wendland-c6");
-  EXPECT_EQ(rows[17].dimension, 3);
+  ASSERT_EQ(rows.size(), 3 * kernel_names().size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].kernel, kernel_names()[i / 3]);
+    EXPECT_EQ(rows[i].dimension, static_cast<int>(i % 3) + 1);
+  }
   for (const KernelCheck& row : rows) {
     EXPECT_LT(row.norm_error, 1e-10) << row.kernel << row.dimension;
     EXPECT_LT(row.gamma_error, 1e-8) << row.kernel << row.dimension;

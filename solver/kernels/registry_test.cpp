@@ -10,9 +10,9 @@
 namespace hydro::kernels {
 namespace {
 
-TEST(Registry, NamesInTheDocumentedOrder) {
+TEST(Registry, DesignsKernelsComeFirstInTheirOrder) {
   const auto names = kernel_names();
-  ASSERT_EQ(names.size(), 6u);
+  ASSERT_GE(names.size(), 6u);
   EXPECT_EQ(names[0], "cubic-spline");
   EXPECT_EQ(names[1], "quartic-spline");
   EXPECT_EQ(names[2], "quintic-spline");

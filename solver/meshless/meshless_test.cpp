@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "solver/error.hpp"
+#include "solver/kernels/by_name.hpp"
 #include "solver/meshless/simulation.hpp"
 #include "solver/particles/smoothing_length.hpp"
 #include "solver/particles/test_scenes.hpp"
@@ -469,7 +470,7 @@ TEST(Meshless, SoundWaveConvergesAtSecondOrder) {
     for (Method method : {Method::mfm, Method::mfv}) {
       const bool open = closure == FaceClosure::none;
       const double amplitude = open ? 1e-4 : 1e-6,
-                   eta = open ? particles::default_eta("cubic-spline", 1) : 1.155;
+                   eta = open ? kernels::default_eta("cubic-spline", 1) : 1.155;
       const std::string what = std::string(name_of(method_names, method)) + " closure " +
                                std::string(name_of(face_closure_names, closure));
       std::vector<double> l1;
@@ -548,7 +549,7 @@ TEST(Meshless, DualEnergyKeepsTheColdInflowAdiabatic) {
   using K = WendlandC4<2>;
   RunConfig c = cold_gas_at_walls(2, 32, Method::mfv);
   c.choice.kernel = std::string(K::name);
-  c.choice.eta = particles::default_eta(c.choice.kernel, 2);
+  c.choice.eta = kernels::default_eta(c.choice.kernel, 2);
   c.choice.meshless.dual_energy = 1e-3;
   c.scene.t_end = 0.3;
   Simulation<K> start(c);

@@ -43,6 +43,7 @@
 
 #include "solver/error.hpp"
 #include "solver/first_error.hpp"
+#include "solver/kernels/by_name.hpp"
 #include "solver/kernels/kernels.hpp"
 #include "solver/particles/cell_grid.hpp"
 #include "solver/particles/ghosts.hpp"
@@ -138,7 +139,7 @@ requires(K::dimension == Dim) class Driver {
   Driver(Domain<Dim> domain, const Walls<Dim>& walls, std::size_t real_count, DriverOptions options)
       : options_(options),
         grid_(domain, options.grid),
-        n_neigh_(neighbours_from_eta(Dim, K::Gamma, options.eta)),
+        n_neigh_(kernels::neighbours_from_eta(Dim, K::Gamma, options.eta)),
         walls_(walls),
         real_(real_count),
         skin_(options.skin >= 0 ? options.skin

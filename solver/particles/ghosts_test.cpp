@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "solver/kernels/by_name.hpp"
 #include "solver/kernels/kernels.hpp"
 #include "solver/particles/cell_grid.hpp"
 #include "solver/particles/smoothing_length.hpp"
@@ -62,7 +63,7 @@ TYPED_TEST(GhostTest, ReflectiveWallsKeepAUniformGasUniformUpToTheWall) {
   using K = TypeParam;
   constexpr int Dim = K::dimension;
   const int n = Dim == 1 ? 40 : Dim == 2 ? 20 : 10;
-  const double eta = default_eta(K::name, Dim);
+  const double eta = K::default_eta;
   for (bool all_walls : {false, true}) {
     Walls<Dim> walls;
     for (int d = 0; d < Dim; ++d) walls.side[d] = {Boundary::periodic, Boundary::periodic};

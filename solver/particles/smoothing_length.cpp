@@ -7,128 +7,14 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include "solver/error.hpp"
 #include "solver/first_error.hpp"
 
-// The kernels x dimensions instantiated here: X(kernel template) for each of Table 1.
-#define HYDRO_PARTICLES_FOR_EACH_KERNEL(X) \
-  X(CubicSpline)                           \
-  X(QuarticSpline)                         \
-  X(QuinticSpline)                         \
-  X(WendlandC2)                            \
-  X(WendlandC4)                            \
-  X(WendlandC6)
-
 namespace hydro::particles {
 
 using namespace hydro::kernels;
-
-namespace {
-
-struct KernelFacts {
-  std::string_view name;
-  int nu;
-  double gamma_ratio;
-  double default_eta;
-  double (*lattice_error)(double eta);
-};
-
-template <Kernel K>
-double lattice_error_of(double eta) {
-  constexpr int D = K::dimension;
-  const int n = static_cast<int>(std::ceil(K::Gamma * eta));
-  double sum = 0;  // accumulate small terms first: outer shells, then the centre
-  std::array<int, 3> k{-n, D > 1 ? -n : 0, D > 2 ? -n : 0};
-  while (true) {
-    const double r2 = double(k[0]) * k[0] + double(k[1]) * k[1] + double(k[2]) * k[2];
-    sum += W<K>(std::sqrt(r2), eta);
-    int d = 0;
-    while (d < D && ++k[d] > n) k[d++] = -n;
-    if (d == D) break;
-  }
-  return sum - 1;
-}
-
-// Defaults chosen by the rule of default_eta (measured with lattice_density_error).
-constexpr std::array<std::array<double, 3>, 6> default_etas{{
-    {1.20, 1.31, 1.56},  // cubic spline
-    {1.20, 1.20, 1.20},  // quartic spline
-    {1.20, 1.20, 1.20},  // quintic spline
-    {2.07, 2.27, 1.95},  // Wendland C2
-    {1.49, 1.64, 1.54},  // Wendland C4
-    {1.36, 1.44, 1.42},  // Wendland C6
-}};
-
-const std::vector<KernelFacts>& kernel_facts() {
-  static const std::vector<KernelFacts> facts = [] {
-    std::vector<KernelFacts> out;
-    std::size_t row = 0;
-#define HYDRO_FACTS(Kern)                                                                   \
-  out.push_back(                                                                            \
-      {Kern<1>::name, 1, Kern<1>::Gamma, default_etas[row][0], lattice_error_of<Kern<1>>}); \
-  out.push_back(                                                                            \
-      {Kern<2>::name, 2, Kern<2>::Gamma, default_etas[row][1], lattice_error_of<Kern<2>>}); \
-  out.push_back(                                                                            \
-      {Kern<3>::name, 3, Kern<3>::Gamma, default_etas[row][2], lattice_error_of<Kern<3>>}); \
-  ++row;
-    HYDRO_PARTICLES_FOR_EACH_KERNEL(HYDRO_FACTS)
-#undef HYDRO_FACTS
-    return out;
-  }();
-  return facts;
-}
-
-const KernelFacts& facts_of(std::string_view name, int nu) {
-  std::string known;
-  for (const auto& f : kernel_facts()) {
-    if (f.name == name && f.nu == nu) return f;
-    if (f.nu == 1) known += (known.empty() ? "" : ", ") + std::string(f.name);
-  }
-  throw Error("unknown kernel '" + std::string(name) + "' in dimension " + std::to_string(nu) +
-              " (known: " + known + ")");
-}
-
-}  // namespace
-
-double unit_ball_volume(int nu) {
-  return nu == 1 ? 2.0 : nu == 2 ? std::numbers::pi : 4.0 / 3.0 * std::numbers::pi;
-}
-
-double neighbours_from_eta(int nu, double gamma_ratio, double eta) {
-  return unit_ball_volume(nu) * std::pow(gamma_ratio * eta, nu);
-}
-
-double eta_from_neighbours(int nu, double gamma_ratio, double n_neigh) {
-  return std::pow(n_neigh / unit_ball_volume(nu), 1.0 / nu) / gamma_ratio;
-}
-
-double kernel_gamma(std::string_view name, int nu) {
-  return facts_of(name, nu).gamma_ratio;
-}
-
-double default_eta(std::string_view name, int nu) {
-  return facts_of(name, nu).default_eta;
-}
-
-double resolve_eta(std::string_view name, int nu, std::optional<double> eta,
-                   std::optional<double> n_neigh) {
-  const auto& f = facts_of(name, nu);
-  if (eta && n_neigh) throw Error("give either eta or n_neigh, not both");
-  if (n_neigh) {
-    if (!(*n_neigh > 1)) throw Error("n_neigh must exceed 1, got " + std::to_string(*n_neigh));
-    return eta_from_neighbours(nu, f.gamma_ratio, *n_neigh);
-  }
-  if (eta) {
-    if (!(*eta > 0)) throw Error("eta must be positive, got " + std::to_string(*eta));
-    return *eta;
-  }
-  return f.default_eta;
-}
-
-double lattice_density_error(std::string_view name, int nu, double eta) {
-  return facts_of(name, nu).lattice_error(eta);
-}
 
 namespace {
 
@@ -344,38 +230,29 @@ std::vector<double> density_sum(const CellGrid<K::dimension>& grid,
   return rho;
 }
 
-#define HYDRO_INSTANTIATE(Kern)                                                                  \
-  template SmoothingStats solve_smoothing_lengths<Kern<1>>(                                      \
-      const CellGrid<1>&, std::span<const Vec<1>>, std::span<double>, std::size_t, double,       \
-      const SmoothingOptions&, int);                                                             \
-  template SmoothingStats solve_smoothing_lengths<Kern<2>>(                                      \
-      const CellGrid<2>&, std::span<const Vec<2>>, std::span<double>, std::size_t, double,       \
-      const SmoothingOptions&, int);                                                             \
-  template SmoothingStats solve_smoothing_lengths<Kern<3>>(                                      \
-      const CellGrid<3>&, std::span<const Vec<3>>, std::span<double>, std::size_t, double,       \
-      const SmoothingOptions&, int);                                                             \
-  template bool solve_smoothing_lengths<Kern<1>>(                                                \
-      const Domain<1>&, std::span<const Vec<1>>, const NeighbourLists&, std::span<const double>, \
-      std::span<const double>, std::span<double>, std::size_t, double, const SmoothingOptions&,  \
-      int);                                                                                      \
-  template bool solve_smoothing_lengths<Kern<2>>(                                                \
-      const Domain<2>&, std::span<const Vec<2>>, const NeighbourLists&, std::span<const double>, \
-      std::span<const double>, std::span<double>, std::size_t, double, const SmoothingOptions&,  \
-      int);                                                                                      \
-  template bool solve_smoothing_lengths<Kern<3>>(                                                \
-      const Domain<3>&, std::span<const Vec<3>>, const NeighbourLists&, std::span<const double>, \
-      std::span<const double>, std::span<double>, std::size_t, double, const SmoothingOptions&,  \
-      int);                                                                                      \
-  template std::vector<double> density_sum<Kern<1>>(const CellGrid<1>&, std::span<const Vec<1>>, \
-                                                    std::span<const double>,                     \
-                                                    std::span<const double>, std::size_t, int);  \
-  template std::vector<double> density_sum<Kern<2>>(const CellGrid<2>&, std::span<const Vec<2>>, \
-                                                    std::span<const double>,                     \
-                                                    std::span<const double>, std::size_t, int);  \
-  template std::vector<double> density_sum<Kern<3>>(const CellGrid<3>&, std::span<const Vec<3>>, \
-                                                    std::span<const double>,                     \
-                                                    std::span<const double>, std::size_t, int);
-HYDRO_PARTICLES_FOR_EACH_KERNEL(HYDRO_INSTANTIATE)
-#undef HYDRO_INSTANTIATE
+// The templates above for every kernel of AllKernels in dimensions 1, 2 and 3: the addresses
+// in this explicitly instantiated table make the compiler emit each of them here (the header
+// only declares them).
+template <Kernel K>
+struct Instances {
+  static constexpr int D = K::dimension;
+  static constexpr std::tuple table{
+      static_cast<SmoothingStats (*)(const CellGrid<D>&, std::span<const Vec<D>>, std::span<double>,
+                                     std::size_t, double, const SmoothingOptions&, int)>(
+          &solve_smoothing_lengths<K>),
+      static_cast<bool (*)(const Domain<D>&, std::span<const Vec<D>>, const NeighbourLists&,
+                           std::span<const double>, std::span<const double>, std::span<double>,
+                           std::size_t, double, const SmoothingOptions&, int)>(
+          &solve_smoothing_lengths<K>),
+      &density_sum<K>};
+};
+template <class List>
+struct EveryKernel;
+template <template <int> class... Ks>
+struct EveryKernel<KernelList<Ks...>> {
+  static constexpr std::tuple table{Instances<Ks<1>>::table..., Instances<Ks<2>>::table...,
+                                    Instances<Ks<3>>::table...};
+};
+template struct EveryKernel<AllKernels>;
 
 }  // namespace hydro::particles

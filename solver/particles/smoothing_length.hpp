@@ -6,9 +6,7 @@
 // mean particle spacing n^(-1/nu) in this convention everywhere in hydro-verify; Price's
 // 2012 h (cubic support 2 h) is a different number: eta_Price = eta Gamma / 2 for the
 // cubic spline.
-#include <optional>
 #include <span>
-#include <string_view>
 #include <vector>
 
 #include "solver/kernels/kernels.hpp"
@@ -31,28 +29,6 @@ struct SmoothingStats {
   long iterations = 0;       ///< summed over particles
   int most_iterations = 0;   ///< of the slowest particle
 };
-
-/// Unit-ball volume V_nu: 2, pi, 4 pi / 3.
-double unit_ball_volume(int nu);
-/// Expected neighbours within H of a particle at uniform number density: N_neigh =
-/// V_nu (Gamma eta)^nu (Dehnen & Aly 2012, sect. 2.2; eta in their convention).
-double neighbours_from_eta(int nu, double gamma_ratio, double eta);
-/// Inverse of neighbours_from_eta.
-double eta_from_neighbours(int nu, double gamma_ratio, double n_neigh);
-
-/// Gamma = H / h of kernel `name` in dimension `nu`; Error for an unknown name.
-double kernel_gamma(std::string_view name, int nu);
-/// The default eta of a kernel and dimension: the smallest eta >= 1.2 on a 0.01 grid whose
-/// cubic-lattice density error stays below 1e-3 over [eta - 0.02, eta + 0.02] (measured by
-/// lattice_density_error; the table is in the README).
-double default_eta(std::string_view name, int nu);
-/// The eta of a case that gives eta, or N_neigh, or neither (default); both is an Error.
-double resolve_eta(std::string_view name, int nu, std::optional<double> eta,
-                   std::optional<double> n_neigh);
-
-/// sum_j W(|j|, eta) - 1 over the infinite unit cubic lattice: the relative density error of
-/// SPH on a lattice at this eta (D&A convention).
-double lattice_density_error(std::string_view name, int nu, double eta);
 
 /// Solves f(h_i) = 0 for particles i < `count` by Newton-Raphson kept inside a bracket by
 /// bisection, starting from h (non-positive h starts from eta times the mean spacing of the

@@ -5,6 +5,9 @@
 #include <random>
 
 #include "solver/error.hpp"
+#include "solver/kernels/by_name.hpp"
+#include "solver/kernels/kernel_checks.hpp"
+#include "solver/kernels/test_types.hpp"
 #include "solver/particles/particles.hpp"
 
 namespace hydro::particles {
@@ -14,12 +17,7 @@ using namespace hydro::kernels;
 
 template <class T>
 class SmoothingTest : public testing::Test {};
-using AllKernels =
-    testing::Types<CubicSpline<1>, CubicSpline<2>, CubicSpline<3>, QuarticSpline<1>,
-                   QuarticSpline<2>, QuarticSpline<3>, QuinticSpline<1>, QuinticSpline<2>,
-                   QuinticSpline<3>, WendlandC2<1>, WendlandC2<2>, WendlandC2<3>, WendlandC4<1>,
-                   WendlandC4<2>, WendlandC4<3>, WendlandC6<1>, WendlandC6<2>, WendlandC6<3>>;
-TYPED_TEST_SUITE(SmoothingTest, AllKernels);
+TYPED_TEST_SUITE(SmoothingTest, EveryKernel);
 
 /// A periodic unit cube lattice with `n` points per axis.
 template <int Dim>
@@ -60,13 +58,24 @@ double relative_residual(const Domain<K::dimension>& domain,
          std::pow(eta, K::dimension);
 }
 
-TYPED_TEST(SmoothingTest, DefaultEtaHasLatticeDensityErrorBelow1e3) {
+/// Whether the cubic-lattice density error stays below 1e-3 over [eta - 0.02, eta + 0.02]
+/// (sampled every 0.005): the rule of Kernel::default_eta.
+template <class K>
+bool lattice_error_small_around(double eta) {
+  for (int k = -4; k <= 4; ++k)
+    if (!(std::abs(lattice_density_error(K::name, K::dimension, eta + 0.005 * k)) < 1e-3))
+      return false;
+  return true;
+}
+
+TYPED_TEST(SmoothingTest, DefaultEtaIsTheSmallestOfItsRule) {
   using K = TypeParam;
-  const double eta = default_eta(K::name, K::dimension);
-  EXPECT_LT(std::abs(lattice_density_error(K::name, K::dimension, eta)), 1e-3);
-  // and over the robustness window of the selection rule
-  for (double e = eta - 0.02; e <= eta + 0.02; e += 0.005)
-    EXPECT_LT(std::abs(lattice_density_error(K::name, K::dimension, e)), 1e-3) << e;
+  const double eta = K::default_eta;
+  EXPECT_EQ(default_eta(K::name, K::dimension), eta);
+  EXPECT_TRUE(lattice_error_small_around<K>(eta));
+  // The smallest such eta >= 1.2 on the 0.01 grid: every grid value below it fails the rule.
+  for (double e = 1.2; e < eta - 0.005; e += 0.01)
+    EXPECT_FALSE(lattice_error_small_around<K>(e)) << "eta " << e << " also satisfies the rule";
   const double n = neighbours_from_eta(K::dimension, K::Gamma, eta);
   EXPECT_NEAR(eta_from_neighbours(K::dimension, K::Gamma, n), eta, 1e-14 * eta);
   EXPECT_NEAR(resolve_eta(K::name, K::dimension, std::nullopt, n), eta, 1e-14 * eta);

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "solver/gas/ideal_gas.hpp"
-#include "solver/particles/smoothing_length.hpp"
+#include "solver/kernels/by_name.hpp"
 #include "solver/riemann/riemann.hpp"
 #include "solver/run.hpp"
 
@@ -24,7 +24,7 @@ inline RunConfig periodic(int dim, double t_end, int resolution, Method method,
   c.choice.method = method;
   c.choice.kernel = kernel;
   c.choice.resolution = resolution;
-  c.choice.eta = default_eta(kernel, dim);
+  c.choice.eta = kernels::default_eta(kernel, dim);
   c.choice.cfl = cfl;
   c.choice.riemann = riemann::Solver::hllc;
   return c;

@@ -1,12 +1,13 @@
-# Runs `hydro kernels --format json` and checks it lists 18 (kernel, dimension) entries, each
-# with the documented keys. Usage: cmake -DHYDRO=<path to hydro> -P check_kernels_json.cmake
+# Runs `hydro kernels --format json` and checks it lists every kernel in dimensions 1, 2 and 3
+# (at least DESIGN.md's six), each entry with the documented keys. Usage: cmake -DHYDRO=<path to hydro> -P check_kernels_json.cmake
 execute_process(COMMAND ${HYDRO} kernels --format json OUTPUT_VARIABLE out RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "hydro kernels --format json exited with ${rc}")
 endif()
 string(JSON n LENGTH "${out}")
-if(NOT n EQUAL 18)
-  message(FATAL_ERROR "expected 18 entries, got ${n}")
+math(EXPR per_dimension "${n} % 3")
+if(n LESS 18 OR NOT per_dimension EQUAL 0)
+  message(FATAL_ERROR "expected 3 entries (dimensions 1, 2, 3) per kernel, at least 18, got ${n}")
 endif()
 math(EXPR last "${n} - 1")
 foreach(i RANGE ${last})
@@ -16,4 +17,9 @@ foreach(i RANGE ${last})
       message(FATAL_ERROR "entry ${i} lacks key '${key}': ${err}")
     endif()
   endforeach()
+  string(JSON dim GET "${out}" ${i} dimension)
+  math(EXPR expected "${i} % 3 + 1")
+  if(NOT dim EQUAL expected)
+    message(FATAL_ERROR "entry ${i} has dimension ${dim}, expected ${expected}")
+  endif()
 endforeach()
