@@ -11,8 +11,9 @@
 namespace hydro::reference {
 namespace {
 
-using riemann::Solver;
+using riemann::Exact;
 using riemann::State;
+using std::string;
 
 /// A problem on [0, 1] with the discontinuity at x0 = 0.5, sampled at time t.
 struct Case {
@@ -39,7 +40,7 @@ constexpr double kRel = 1e-10;  // the agreement the issue asks for; both solve 
 TEST(ExactRiemannReference, AgreesWithSolverOnStarStates) {
   for (const Case& c : kCases) {
     const ExactRiemann ref(kAir.gamma, c.left, c.right, 0.5);
-    const riemann::Star s = riemann::solve(Solver::exact, kAir, c.left, c.right);
+    const riemann::Star s = riemann::solve<Exact>(kAir, c.left, c.right);
     const double speed = std::abs(c.left.u) + std::abs(c.right.u) + 1;
     EXPECT_NEAR(ref.p_star(), s.p, kRel * s.p) << c.name;
     EXPECT_NEAR(ref.u_star(), s.u, kRel * speed) << c.name;
@@ -49,7 +50,7 @@ TEST(ExactRiemannReference, AgreesWithSolverOnStarStates) {
 TEST(ExactRiemannReference, AgreesWithSolverOnProfilesAt1000Points) {
   for (const Case& c : kCases) {
     const ExactRiemann ref(kAir.gamma, c.left, c.right, 0.5);
-    const riemann::Star s = riemann::solve(Solver::exact, kAir, c.left, c.right);
+    const riemann::Star s = riemann::solve<Exact>(kAir, c.left, c.right);
     const double rho_scale = std::max(c.left.rho, c.right.rho);
     const double p_scale = std::max(c.left.p, c.right.p);
     const double u_scale = std::abs(c.left.u) + std::abs(c.right.u) + 1;
@@ -57,7 +58,7 @@ TEST(ExactRiemannReference, AgreesWithSolverOnProfilesAt1000Points) {
     for (int i = 0; i < 1000; ++i) {
       const double x = (i + 0.5) / 1000.0;
       const State a = ref.at(x, c.t);
-      const State b = riemann::sample(Solver::exact, kAir, c.left, c.right, s, (x - 0.5) / c.t).w;
+      const State b = riemann::sample<Exact>(kAir, c.left, c.right, s, (x - 0.5) / c.t).w;
       EXPECT_NEAR(a.rho, b.rho, kRel * (std::abs(b.rho) + rho_scale)) << c.name << " x " << x;
       EXPECT_NEAR(a.u, b.u, kRel * u_scale) << c.name << " x " << x;
       EXPECT_NEAR(a.p, b.p, kRel * (std::abs(b.p) + p_scale)) << c.name << " x " << x;

@@ -14,6 +14,8 @@
 #include <toml.hpp>
 
 #include "solver/kernels/by_name.hpp"
+#include "solver/reconstruction/limiters.hpp"
+#include "solver/riemann/riemann.hpp"
 
 namespace hydro::verification {
 
@@ -480,6 +482,22 @@ class Table {
       fail(v, k, e.what());
     }
   }
+  /// A string value that must be one of `names`.
+  template <std::size_t N>
+  std::string choice_of(const Value& v, std::string_view k,
+                        const std::array<std::string_view, N>& names, std::string_view what) const {
+    const std::string s = string_of(v, k);
+    if (std::find(names.begin(), names.end(), s) == names.end())
+      fail(v, k, "unknown " + std::string(what) + " '" + s + "' (known: " + joined(names) + ")");
+    return s;
+  }
+  template <std::size_t N>
+  std::string choice(std::string_view k, const std::array<std::string_view, N>& names,
+                     std::string_view what) {
+    const Value& v = need(k);
+    record(k, v);
+    return choice_of(v, k, names, what);
+  }
   template <class E, std::size_t N>
   E name(std::string_view k, const NameTable<E, N>& table, std::string_view what) {
     const Value& v = need(k);
@@ -680,12 +698,14 @@ SweepAxes read_axes(Table t, bool optional, bool with_method = true) {
   a.riemann = t.list(
       "riemann",
       [&](const Value& v) {
-        return t.name_of_value(v, "riemann", riemann::solver_names, "riemann solver");
+        return t.choice_of(v, "riemann", riemann::solver_names(), "riemann solver");
       },
       optional);
   a.limiter = t.list(
       "limiter",
-      [&](const Value& v) { return t.name_of_value(v, "limiter", limiter_names, "limiter"); },
+      [&](const Value& v) {
+        return t.choice_of(v, "limiter", reconstruction::limiter_names(), "limiter");
+      },
       optional);
   a.cfl = t.list(
       "cfl",
@@ -743,12 +763,12 @@ Selector read_selector(Table& t, bool riemann_only) {
       t.record("eta", *v);
     }
     if (const Value* v = opt("limiter")) {
-      s.limiter = t.name_of_value(*v, "limiter", limiter_names, "limiter");
+      s.limiter = t.choice_of(*v, "limiter", reconstruction::limiter_names(), "limiter");
       t.record("limiter", *v);
     }
   }
   if (const Value* v = opt("riemann")) {
-    s.riemann = t.name_of_value(*v, "riemann", riemann::solver_names, "riemann solver");
+    s.riemann = t.choice_of(*v, "riemann", riemann::solver_names(), "riemann solver");
     t.record("riemann", *v);
   }
   if (riemann_only)
@@ -891,8 +911,8 @@ void read_reference(Table& ref, Case& c) {
           r.method != Method::grid_muscl)
         t.fail(m, "method", "must be a grid Euler method (grid-godunov, grid-waf, grid-muscl)");
       r.resolution = static_cast<int>(t.integer("resolution", 4, 100000000));
-      r.riemann = t.name("riemann", riemann::solver_names, "riemann solver");
-      r.limiter = t.name("limiter", limiter_names, "limiter");
+      r.riemann = t.choice("riemann", riemann::solver_names(), "riemann solver");
+      r.limiter = t.choice("limiter", reconstruction::limiter_names(), "limiter");
       r.cfl = t.real("cfl", 0, 1, true, false);
       return;
     }
@@ -1292,7 +1312,7 @@ void read_simulation(Table& root, Case& c) {
 void read_riemann_solvers(Table& root, Case& c) {
   c.scene.gamma = root.real("gamma", 1, INFINITY, true);
   c.solvers = root.list("solvers", [&](const Value& v) {
-    return root.name_of_value(v, "solvers", riemann::solver_names, "riemann solver");
+    return root.choice_of(v, "solvers", riemann::solver_names(), "riemann solver");
   });
   c.points = static_cast<int>(root.integer("points", 2, 10000000));
   std::vector<Table> problems = root.tables("problem");

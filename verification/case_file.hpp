@@ -13,7 +13,8 @@
 #include <vector>
 
 #include "reference/factory.hpp"
-#include "solver/run.hpp"
+#include "solver/riemann/state.hpp"
+#include "solver/run_config.hpp"
 
 namespace hydro::verification {
 
@@ -93,8 +94,8 @@ struct SweepAxes {
   std::vector<Method> method;
   std::vector<std::string> kernel;
   std::vector<double> eta;
-  std::vector<riemann::Solver> riemann;
-  std::vector<Limiter> limiter;
+  std::vector<std::string> riemann;
+  std::vector<std::string> limiter;
   std::vector<double> cfl;
 };
 
@@ -103,8 +104,8 @@ struct Selector {
   std::optional<Method> method;
   std::optional<std::string> kernel;
   std::optional<double> eta;
-  std::optional<riemann::Solver> riemann;
-  std::optional<Limiter> limiter;
+  std::optional<std::string> riemann;
+  std::optional<std::string> limiter;
   std::optional<std::string> problem;  ///< riemann-solvers cases: the problem's name
 };
 
@@ -217,7 +218,7 @@ struct Case {
   RunLimits limits;
   Expect expect;
   // riemann-solvers cases
-  std::vector<riemann::Solver> solvers;
+  std::vector<std::string> solvers;
   std::vector<RiemannProblem> problems;
   int points = 500;  ///< sample points of the profiles
   // integrator-order cases

@@ -33,7 +33,7 @@ TEST(CaseFile, ValidCaseResolvesDefaults) {
   EXPECT_DOUBLE_EQ(ic.x0, 0.5);  // default
   EXPECT_DOUBLE_EQ(ic.right.rho, 0.125);
   EXPECT_EQ(c.fields, (std::vector<Field>{Field::rho, Field::u, Field::p}));
-  EXPECT_EQ(c.sweep.riemann, (std::vector<riemann::Solver>{riemann::Solver::hllc}));
+  EXPECT_EQ(c.sweep.riemann, (std::vector<std::string>{"hllc"}));
   EXPECT_EQ(c.sweep.cfl, (std::vector<double>{0.8}));
   EXPECT_DOUBLE_EQ(c.region[1], 1.0);
   // --show lists every resolved key, defaults included, and the key table.

@@ -30,15 +30,28 @@ void riemann_solvers(const Case& c, CheckResults& out) {
       const double scale =
           std::max({std::abs(exact.u_star()), gas.sound_speed(pr.left.rho, pr.left.p),
                     gas.sound_speed(pr.right.rho, pr.right.p)});
-      const riemann::Star star = riemann::solve(solver, gas, pr.left, pr.right);
+      struct Solution {
+        riemann::Star star;
+        std::vector<riemann::State> profile;  ///< at the sample points
+      };
+      const Solution solution = riemann::with_solver(solver, [&]<class R>() {
+        Solution sol;
+        sol.star = riemann::solve<R>(gas, pr.left, pr.right);
+        for (int i = 0; i < c.points; ++i) {
+          const double x = (i + 0.5) / c.points;
+          sol.profile.push_back(
+              riemann::sample<R>(gas, pr.left, pr.right, sol.star, (x - pr.x0) / pr.t).w);
+        }
+        return sol;
+      });
+      const riemann::Star& star = solution.star;
       const double ep = std::abs(star.p - exact.p_star()) / exact.p_star();
       const double eu = std::abs(star.u - exact.u_star()) / scale;
       double e[3] = {0, 0, 0}, ref[3] = {0, 0, 0};
       for (int i = 0; i < c.points; ++i) {
         const double x = (i + 0.5) / c.points;
         const riemann::State w = exact.at(x, pr.t);
-        const riemann::State s =
-            riemann::sample(solver, gas, pr.left, pr.right, star, (x - pr.x0) / pr.t).w;
+        const riemann::State& s = solution.profile[static_cast<std::size_t>(i)];
         e[0] += std::abs(s.rho - w.rho);
         e[1] += std::abs(s.u - w.u);
         e[2] += std::abs(s.p - w.p);
@@ -47,7 +60,7 @@ void riemann_solvers(const Case& c, CheckResults& out) {
         ref[2] += std::abs(w.p);
       }
       const double profile = std::max({e[0] / ref[0], e[1] / ref[1], e[2] / ref[2]});
-      const std::string sname(name_of(riemann::solver_names, solver));
+      const std::string& sname = solver;
       out.rows.push_back({{"riemann", sname},
                           {"problem", pr.name},
                           {"p_star", star.p},

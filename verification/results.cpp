@@ -44,9 +44,8 @@ json to_json(const RunRecord& r) {
   j["method"] = name_of(method_names, r.choice.method);
   j["kernel"] = rel.kernel ? json(r.choice.kernel) : json(nullptr);
   j["eta"] = rel.kernel ? json(r.choice.eta) : json(nullptr);
-  j["riemann"] =
-      rel.riemann ? json(name_of(riemann::solver_names, r.choice.riemann)) : json(nullptr);
-  j["limiter"] = rel.limiter ? json(name_of(limiter_names, r.choice.limiter)) : json(nullptr);
+  j["riemann"] = rel.riemann ? json(r.choice.riemann) : json(nullptr);
+  j["limiter"] = rel.limiter ? json(r.choice.limiter) : json(nullptr);
   j["cfl"] = r.choice.cfl;
   j["resolution"] = r.choice.resolution;
   j["particles"] = r.particles;
@@ -93,11 +92,8 @@ RunRecord record_from_json(const json& j) {
     r.choice.method = parse_name(method_names, j.at("method").get<std::string>(), "method");
     if (!j.at("kernel").is_null()) r.choice.kernel = j.at("kernel").get<std::string>();
     if (!j.at("eta").is_null()) r.choice.eta = j.at("eta").get<double>();
-    if (!j.at("riemann").is_null())
-      r.choice.riemann =
-          parse_name(riemann::solver_names, j.at("riemann").get<std::string>(), "riemann solver");
-    if (!j.at("limiter").is_null())
-      r.choice.limiter = parse_name(limiter_names, j.at("limiter").get<std::string>(), "limiter");
+    if (!j.at("riemann").is_null()) r.choice.riemann = j.at("riemann").get<std::string>();
+    if (!j.at("limiter").is_null()) r.choice.limiter = j.at("limiter").get<std::string>();
     r.choice.cfl = j.at("cfl").get<double>();
     r.choice.resolution = j.at("resolution").get<int>();
     r.particles = j.at("particles").get<std::size_t>();
@@ -191,19 +187,17 @@ json results_json(const Case& c, const ResultsHeader& h, std::span<const RunReco
   j["fits"] = json::array();
   for (const auto& f : fits) {
     const Relevance rel = relevance(f.choice.method);
-    j["fits"].push_back(
-        {{"method", name_of(method_names, f.choice.method)},
-         {"kernel", rel.kernel ? json(f.choice.kernel) : json(nullptr)},
-         {"eta", rel.kernel ? json(f.choice.eta) : json(nullptr)},
-         {"riemann",
-          rel.riemann ? json(name_of(riemann::solver_names, f.choice.riemann)) : json(nullptr)},
-         {"limiter", rel.limiter ? json(name_of(limiter_names, f.choice.limiter)) : json(nullptr)},
-         {"cfl", f.choice.cfl},
-         {"field", name_of(field_names, f.field)},
-         {"norm", name_of(norm_names, f.norm)},
-         {"order", number(f.order)},
-         {"order_stderr", number(f.order_stderr)},
-         {"resolutions", f.points}});
+    j["fits"].push_back({{"method", name_of(method_names, f.choice.method)},
+                         {"kernel", rel.kernel ? json(f.choice.kernel) : json(nullptr)},
+                         {"eta", rel.kernel ? json(f.choice.eta) : json(nullptr)},
+                         {"riemann", rel.riemann ? json(f.choice.riemann) : json(nullptr)},
+                         {"limiter", rel.limiter ? json(f.choice.limiter) : json(nullptr)},
+                         {"cfl", f.choice.cfl},
+                         {"field", name_of(field_names, f.field)},
+                         {"norm", name_of(norm_names, f.norm)},
+                         {"order", number(f.order)},
+                         {"order_stderr", number(f.order_stderr)},
+                         {"resolutions", f.points}});
   }
   j["expectations"] = json::array();
   for (const auto& v : verdicts)

@@ -60,15 +60,15 @@ std::string_view wave_name(riemann::Wave w) {
   return "?";
 }
 
-nlohmann::json star_json(riemann::Solver solver, double gamma, const riemann::Star& s) {
-  nlohmann::json out{{"solver", std::string(name_of(riemann::solver_names, solver))},
+nlohmann::json star_json(const std::string& solver, double gamma, const riemann::Star& s) {
+  nlohmann::json out{{"solver", solver},
                      {"gamma", gamma},
                      {"p_star", s.p},
                      {"u_star", s.u},
                      {"rho_star_left", s.rho_left},
                      {"rho_star_right", s.rho_right},
                      {"vacuum", s.vacuum}};
-  if (solver == riemann::Solver::exact) {
+  if (solver == "exact") {
     // A shock has head == tail == its speed; a rarefaction fans from head to tail.
     out["left_wave"] = {{"type", wave_name(s.left)}, {"head", s.left_head}, {"tail", s.left_tail}};
     out["right_wave"] = {
@@ -80,13 +80,22 @@ nlohmann::json star_json(riemann::Solver solver, double gamma, const riemann::St
 
 void run_riemann(const RiemannOptions& o) {
   const IdealGas gas{parse_number(o.gamma, "--gamma")};
-  const riemann::Solver solver = parse_name(riemann::solver_names, o.solver, "riemann solver");
+  const std::string& solver = o.solver;
+  // The solver's star state and its sample at xi, by name.
+  const auto solve = [&](const riemann::State& l, const riemann::State& r) {
+    return riemann::with_solver(solver, [&]<class R>() { return riemann::solve<R>(gas, l, r); });
+  };
+  const auto sample = [&](const riemann::State& l, const riemann::State& r,
+                          const riemann::Star& star, double xi) {
+    return riemann::with_solver(solver,
+                                [&]<class R>() { return riemann::sample<R>(gas, l, r, star, xi); });
+  };
   const riemann::State left = parse_state(o.left, "--left");
   const riemann::State right = parse_state(o.right, "--right");
   const bool sampling =
       !o.x0.empty() || !o.t.empty() || !o.points.empty() || !o.xmin.empty() || !o.xmax.empty();
   if (!sampling) {
-    const riemann::Star star = riemann::solve(solver, gas, left, right);
+    const riemann::Star star = solve(left, right);
     std::cout << star_json(solver, gas.gamma, star).dump(2) << '\n';
     return;
   }
@@ -101,14 +110,14 @@ void run_riemann(const RiemannOptions& o) {
   if (!(n_real >= 1) || n_real != std::floor(n_real) || n_real > 1e8)
     throw Error("riemann: --points must be an integer in [1, 1e8], got " + o.points);
   const auto n = static_cast<long>(n_real);
-  const riemann::Star star = riemann::solve(solver, gas, left, right);
+  const riemann::Star star = solve(left, right);
   // Cell centres of N equal cells on [xmin, xmax], as the seed's Riemann mode samples its
   // grid.
   std::cout << "# x rho u p e\n";
   const double dx = (xmax - xmin) / static_cast<double>(n);
   for (long i = 0; i < n; ++i) {
     const double x = xmin + (static_cast<double>(i) + 0.5) * dx;
-    const riemann::State w = riemann::sample(solver, gas, left, right, star, (x - x0) / t).w;
+    const riemann::State w = sample(left, right, star, (x - x0) / t).w;
     const double e = w.rho > 0 ? gas.internal_energy(w.rho, w.p) : 0.0;  // vacuum: e = 0
     std::printf("%.15g %.15g %.15g %.15g %.15g\n", x, w.rho, w.u, w.p, e);
   }

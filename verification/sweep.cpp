@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <charconv>
 #include <set>
+#include <span>
 #include <sstream>
 
 #include "solver/kernels/by_name.hpp"
+#include "solver/reconstruction/limiters.hpp"
+#include "solver/riemann/riemann.hpp"
 #include "verification/fnv1a.hpp"
 
 namespace hydro::verification {
@@ -58,6 +61,23 @@ std::vector<E> names(const NameTable<E, N>& table, const std::string& option,
   return out;
 }
 
+/// The names of a comma-separated list, each one of `known`; "all" stands for every one.
+std::vector<std::string> choices(const std::string& option, const std::string& list,
+                                 std::span<const std::string_view> known, std::string_view what) {
+  std::vector<std::string> out;
+  for (const auto& name :
+       list == "all" ? std::vector<std::string>(known.begin(), known.end()) : split(list)) {
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string names;
+      for (auto n : known) names += std::string(n) + ", ";
+      throw Error(option + ": unknown " + std::string(what) + " '" + name + "' (known: " + names +
+                  "all)");
+    }
+    out.push_back(name);
+  }
+  return out;
+}
+
 template <class T>
 std::vector<T> numbers(const std::string& option, const std::string& list, T lo, T hi) {
   std::vector<T> out;
@@ -99,25 +119,11 @@ void parse_axis_option(SweepAxes& axes, const std::string& option, const std::st
   if (option == "--methods") {
     axes.method = names(method_names, option, list, "method", false);
   } else if (option == "--kernels") {
-    axes.kernel.clear();
-    const auto kernel_names = kernels::names();
-    for (const auto& k : list == "all"
-                             ? std::vector<std::string>(kernel_names.begin(), kernel_names.end())
-                             : split(list)) {
-      if (std::find(kernel_names.begin(), kernel_names.end(), k) == kernel_names.end()) {
-        std::string known;
-        for (auto n : kernel_names) {
-          if (!known.empty()) known += ", ";
-          known += n;
-        }
-        throw Error(option + ": unknown kernel '" + k + "' (known: " + known + ", all)");
-      }
-      axes.kernel.push_back(k);
-    }
+    axes.kernel = choices(option, list, kernels::names(), "kernel");
   } else if (option == "--riemann") {
-    axes.riemann = names(riemann::solver_names, option, list, "riemann solver", true);
+    axes.riemann = choices(option, list, riemann::solver_names(), "riemann solver");
   } else if (option == "--limiter") {
-    axes.limiter = names(limiter_names, option, list, "limiter", true);
+    axes.limiter = choices(option, list, reconstruction::limiter_names(), "limiter");
   } else if (option == "--resolutions") {
     axes.resolution = numbers<int>(option, list, 2, 100'000'000);
   } else if (option == "--eta") {
@@ -145,9 +151,8 @@ std::vector<SweepPoint> expand(const Case& c, const SweepOverrides& overrides) {
     apply(a, overrides.axes);
     const Relevance r = relevance(m);
     const std::vector<std::string> kernels = r.kernel ? a.kernel : std::vector{defaults.kernel};
-    const std::vector<riemann::Solver> solvers =
-        r.riemann ? a.riemann : std::vector{defaults.riemann};
-    const std::vector<Limiter> limiters = r.limiter ? a.limiter : std::vector{defaults.limiter};
+    const std::vector<std::string> solvers = r.riemann ? a.riemann : std::vector{defaults.riemann};
+    const std::vector<std::string> limiters = r.limiter ? a.limiter : std::vector{defaults.limiter};
     for (const auto& k : kernels) {
       // No eta given: each kernel's own default (a lattice density error below 1e-3).
       const std::vector<double> etas = !r.kernel ? std::vector{defaults.eta}
@@ -176,8 +181,8 @@ std::string label(const MethodChoice& ch) {
     s += part;
   };
   if (r.kernel) add(ch.kernel), add("eta=" + number(ch.eta));
-  if (r.riemann) add(name_of(riemann::solver_names, ch.riemann));
-  if (r.limiter) add(name_of(limiter_names, ch.limiter));
+  if (r.riemann) add(ch.riemann);
+  if (r.limiter) add(ch.limiter);
   add("cfl=" + number(ch.cfl));
   add("n=" + std::to_string(ch.resolution));
   return s;

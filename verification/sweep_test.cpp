@@ -15,8 +15,8 @@ namespace {
 Case sample_case() {
   Case c = load_case(std::filesystem::path(HYDRO_SOURCE_DIR) / "verification/testdata/valid.toml");
   c.sweep.method = {Method::grid_godunov, Method::grid_muscl, Method::sph, Method::mfm};
-  c.sweep.riemann = {riemann::Solver::exact, riemann::Solver::hllc};
-  c.sweep.limiter = {Limiter::minmod, Limiter::vanleer, Limiter::mc};
+  c.sweep.riemann = {"exact", "hllc"};
+  c.sweep.limiter = {"minmod", "vanleer", "mc"};
   c.sweep.kernel = {"cubic-spline", "wendland-c2"};
   c.sweep.eta = {1.2, 1.5};
   c.sweep.resolution = {16, 32, 64};
@@ -60,7 +60,7 @@ TEST(Sweep, OverridesAndQuick) {
 TEST(Sweep, MethodTablesReplaceTheGeneralAxesForTheirMethod) {
   Case c = sample_case();
   c.sweep.method = {Method::grid_godunov, Method::sph};
-  c.sweep.riemann = {riemann::Solver::hllc};
+  c.sweep.riemann = {"hllc"};
   c.sweep.eta = {};
   c.sweep_of[Method::sph].resolution = {8, 12};
   c.sweep_of[Method::sph].kernel = {"wendland-c4"};
@@ -98,7 +98,7 @@ TEST(Sweep, IdsAreStableAndFollowTheConfiguration) {
   MethodChoice b = a;
   b.kernel = "wendland-c6";  // unused by grid-godunov: same run
   EXPECT_EQ(run_id(c, a), run_id(c, b));
-  b.riemann = riemann::Solver::trrs;
+  b.riemann = "trrs";
   EXPECT_NE(run_id(c, a), run_id(c, b));
   const Case d =
       load_case(std::filesystem::path(HYDRO_SOURCE_DIR) / "verification/testdata/valid.toml",

@@ -48,7 +48,7 @@ void BM_FaceClosureSoundWave1D(benchmark::State& state) {
   constexpr int n = 512;
   RunConfig c = particles::test_scenes::periodic(1, 1, n, Method::mfm, "cubic-spline", 0.4);
   c.choice.eta = 1.155;
-  c.choice.limiter = Limiter::none;
+  c.choice.limiter = "none";
   c.choice.meshless.pairwise_limiter = false;
   c.choice.meshless.face_closure = closure_of(state);
   Snapshot ic = ic::from_scene(c.scene, n);

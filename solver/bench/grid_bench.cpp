@@ -19,8 +19,8 @@ hydro::RunConfig sod(hydro::Method method, int dimension, int resolution) {
   ic.circular = dimension > 1;
   c.scene.initial = ic;
   c.choice.method = method;
-  c.choice.riemann = hydro::riemann::Solver::hllc;
-  c.choice.limiter = hydro::Limiter::vanleer;
+  c.choice.riemann = "hllc";
+  c.choice.limiter = "vanleer";
   c.choice.resolution = resolution;
   c.choice.cfl = 0.8;
   return c;

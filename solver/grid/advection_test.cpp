@@ -13,7 +13,7 @@
 namespace hydro::grid {
 namespace {
 
-RunConfig advection_config(Method method, Limiter limiter, AdvectionIC::Profile profile,
+RunConfig advection_config(Method method, std::string limiter, AdvectionIC::Profile profile,
                            int resolution, double t_end) {
   RunConfig c;
   c.scene.dimension = 1;
@@ -45,8 +45,7 @@ double measured_order(Method method) {
   std::vector<double> err;
   for (int cells : n) {
     // One full period: the exact solution is the initial profile.
-    const RunConfig c =
-        advection_config(method, Limiter::none, AdvectionIC::Profile::sine, cells, 1.0);
+    const RunConfig c = advection_config(method, "none", AdvectionIC::Profile::sine, cells, 1.0);
     const RunResult r = run(c);
     EXPECT_EQ(r.status, Status::ok) << r.reason;
     EXPECT_DOUBLE_EQ(r.final.time, 1.0);
@@ -72,16 +71,16 @@ TEST(Advection, WafIsSecondOrder) {
 
 TEST(Advection, SquareWaveStaysWithinItsInitialBoundsWithTvdLimiters) {
   for (Method m : {Method::advection_pwlin, Method::advection_waf}) {
-    for (Limiter l : {Limiter::minmod, Limiter::superbee, Limiter::vanleer, Limiter::mc}) {
+    for (std::string l : {"minmod", "superbee", "vanleer", "mc"}) {
       const RunConfig c = advection_config(m, l, AdvectionIC::Profile::square, 200, 2.0);
       const RunResult r = run(c);
       ASSERT_EQ(r.status, Status::ok) << r.reason;
       const auto [lo, hi] = std::minmax_element(r.final.densities.begin(), r.final.densities.end());
       // A TVD scheme creates no new extrema (Harten 1983): only round-off may cross the bounds.
-      EXPECT_GE(*lo, -1e-14) << name_of(method_names, m) << " " << name_of(limiter_names, l);
-      EXPECT_LE(*hi, 1 + 1e-14) << name_of(method_names, m) << " " << name_of(limiter_names, l);
+      EXPECT_GE(*lo, -1e-14) << name_of(method_names, m) << " " << l;
+      EXPECT_LE(*hi, 1 + 1e-14) << name_of(method_names, m) << " " << l;
       // ... and the wave has not been smeared away (the upwind scheme would keep < 0.9 here).
-      EXPECT_GT(*hi, 0.99) << name_of(method_names, m) << " " << name_of(limiter_names, l);
+      EXPECT_GT(*hi, 0.99) << name_of(method_names, m) << " " << l;
     }
   }
 }
@@ -89,8 +88,8 @@ TEST(Advection, SquareWaveStaysWithinItsInitialBoundsWithTvdLimiters) {
 TEST(Advection, UnlimitedSchemesOvershootASquareWave) {
   // The counterpart of the test above: without a limiter, Godunov's theorem says a
   // second-order linear scheme must create new extrema at a discontinuity.
-  const RunConfig c = advection_config(Method::advection_waf, Limiter::none,
-                                       AdvectionIC::Profile::square, 200, 1.0);
+  const RunConfig c =
+      advection_config(Method::advection_waf, "none", AdvectionIC::Profile::square, 200, 1.0);
   const RunResult r = run(c);
   ASSERT_EQ(r.status, Status::ok) << r.reason;
   EXPECT_GT(*std::max_element(r.final.densities.begin(), r.final.densities.end()), 1.01);

@@ -1,7 +1,8 @@
 #pragma once
 // The Euler equations on a grid line (internal to solver/grid): the system (conserved state,
 // signal speed, reflection) and the three face-flux schemes grid-godunov, grid-muscl and
-// grid-waf, each plugged into the one sweep of sweep.hpp.
+// grid-waf, each plugged into the one sweep of sweep.hpp, with the Riemann solver R and the
+// limiter L as template parameters (chosen once per run).
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -9,8 +10,8 @@
 
 #include "solver/error.hpp"
 #include "solver/gas/ideal_gas.hpp"
-#include "solver/grid/limiters.hpp"
 #include "solver/grid/sweep.hpp"
+#include "solver/reconstruction/limiters.hpp"
 #include "solver/riemann/riemann.hpp"
 
 namespace hydro::grid {
@@ -71,12 +72,12 @@ Vec<Dim> normal(int axis) {
 /// The Riemann flux through a face of a line between two states that passed physical(), so
 /// without the Riemann solver's own input checks; a solver error (the exact solver not
 /// converging) becomes a LineFailure at the cell left of the face.
-template <int Dim>
-Conserved<Dim> face_flux(riemann::Solver solver, const IdealGas& gas, const Primitive<Dim>& l,
-                         const Primitive<Dim>& r, const Vec<Dim>& n, int left_cell) {
+template <class R, int Dim>
+Conserved<Dim> face_flux(const IdealGas& gas, const Primitive<Dim>& l, const Primitive<Dim>& r,
+                         const Vec<Dim>& n, int left_cell) {
   try {
     const riemann::Flux f =
-        riemann::flux_unchecked(solver, gas, {l.rho, l.v.dot(n), l.p}, {r.rho, r.v.dot(n), r.p});
+        riemann::flux_unchecked<R>(gas, {l.rho, l.v.dot(n), l.p}, {r.rho, r.v.dot(n), r.p});
     return riemann::with_transverse(f, l, r, n);
   } catch (const std::exception& e) {
     throw LineFailure{left_cell, e.what()};
@@ -84,10 +85,10 @@ Conserved<Dim> face_flux(riemann::Solver solver, const IdealGas& gas, const Prim
 }
 
 /// First-order Godunov upwind: the Riemann flux of the two cell averages (Toro 2009, 6.2).
-template <int Dim>
+template <int Dim, class R>
 struct GodunovScheme {
+  using State = Conserved<Dim>;
   IdealGas gas;
-  riemann::Solver solver;
   std::vector<Primitive<Dim>> w;
 
   void fluxes(int axis, double /*dt_dx*/, Line<Conserved<Dim>>& line) {
@@ -95,7 +96,7 @@ struct GodunovScheme {
     const Vec<Dim> n = normal<Dim>(axis);
     for (int f = 0; f <= line.n; ++f) {
       const auto l = static_cast<std::size_t>(kGhosts + f - 1);
-      line.flux[static_cast<std::size_t>(f)] = face_flux(solver, gas, w[l], w[l + 1], n, f - 1);
+      line.flux[static_cast<std::size_t>(f)] = face_flux<R>(gas, w[l], w[l + 1], n, f - 1);
     }
   }
 };
@@ -104,11 +105,10 @@ struct GodunovScheme {
 /// variables, boundary values evolved by half a step with the physical flux
 /// (U^{L,R} += dt/(2 dx) (F(W^L) - F(W^R)), Toro 14.4.1 step II), then the Riemann flux of
 /// the evolved values at each face.
-template <int Dim>
+template <int Dim, class R, class L>
 struct MusclScheme {
+  using State = Conserved<Dim>;
   IdealGas gas;
-  riemann::Solver solver;
-  Limiter limiter;
   std::vector<Primitive<Dim>> w, low, high;  ///< cell averages and evolved face values
 
   void fluxes(int axis, double dt_dx, Line<Conserved<Dim>>& line) {
@@ -120,10 +120,11 @@ struct MusclScheme {
     for (std::size_t i = kGhosts - 1; i <= static_cast<std::size_t>(kGhosts + line.n); ++i) {
       const Primitive<Dim>&wm = w[i - 1], &wc = w[i], &wp = w[i + 1];
       Primitive<Dim> half;  // half the limited slope
-      half.rho = 0.5 * limited_slope(limiter, wc.rho - wm.rho, wp.rho - wc.rho);
+      using reconstruction::limited_slope;
+      half.rho = 0.5 * limited_slope<L>(wc.rho - wm.rho, wp.rho - wc.rho);
       for (int d = 0; d < Dim; ++d)
-        half.v[d] = 0.5 * limited_slope(limiter, wc.v[d] - wm.v[d], wp.v[d] - wc.v[d]);
-      half.p = 0.5 * limited_slope(limiter, wc.p - wm.p, wp.p - wc.p);
+        half.v[d] = 0.5 * limited_slope<L>(wc.v[d] - wm.v[d], wp.v[d] - wc.v[d]);
+      half.p = 0.5 * limited_slope<L>(wc.p - wm.p, wp.p - wc.p);
       const Primitive<Dim> wl{wc.rho - half.rho, wc.v - half.v, wc.p - half.p};
       const Primitive<Dim> wr{wc.rho + half.rho, wc.v + half.v, wc.p + half.p};
       const int cell = static_cast<int>(i) - kGhosts;
@@ -140,8 +141,7 @@ struct MusclScheme {
     }
     for (int f = 0; f <= line.n; ++f) {
       const auto l = static_cast<std::size_t>(kGhosts + f - 1);
-      line.flux[static_cast<std::size_t>(f)] =
-          face_flux(solver, gas, high[l], low[l + 1], n, f - 1);
+      line.flux[static_cast<std::size_t>(f)] = face_flux<R>(gas, high[l], low[l + 1], n, f - 1);
     }
   }
 };
@@ -151,11 +151,10 @@ struct MusclScheme {
 /// three waves k of the Riemann problem at the face, c_k = dt S_k / dx, A_k the WAF limiter
 /// of the density jump ratio across wave k (upwind face over local face). A rarefaction is
 /// represented by the mean of its head and tail speeds.
-template <int Dim>
+template <int Dim, class R, class L>
 struct WafScheme {
+  using State = Conserved<Dim>;
   IdealGas gas;
-  riemann::Solver solver;
-  Limiter limiter;
   struct Face {
     std::array<double, 3> speed{};         ///< left wave, contact, right wave
     std::array<double, 3> jump{};          ///< density jump across each wave
@@ -178,7 +177,8 @@ struct WafScheme {
         const double c = dt_dx * face.speed[k];
         if (c == 0) continue;
         const Face& upwind = faces[c > 0 ? j - 1 : j + 1];
-        const double a = waf_limiter(limiter, jump_ratio(upwind.jump[k], face.jump[k]), c);
+        const double a = reconstruction::waf_limiter<L>(
+            reconstruction::jump_ratio(upwind.jump[k], face.jump[k]), c);
         flux -= (0.5 * (c > 0 ? a : -a)) * (face.flux[k + 1] - face.flux[k]);
       }
       line.flux[static_cast<std::size_t>(f)] = flux;
@@ -191,14 +191,14 @@ struct WafScheme {
     const riemann::State sl{l.rho, ul, l.p}, sr{r.rho, ur, r.p};
     Face face;
     try {
-      const riemann::Star star = riemann::solve(solver, gas, sl, sr);
+      const riemann::Star star = riemann::solve<R>(gas, sl, sr);
       face.speed = {0.5 * (star.left_head + star.left_tail), star.u,
                     0.5 * (star.right_head + star.right_tail)};
       // The star states, sampled inside their regions (for HLLC its own star states).
       const riemann::State star_l =
-          riemann::sample(solver, gas, sl, sr, star, 0.5 * (star.left_tail + star.u)).w;
+          riemann::sample<R>(gas, sl, sr, star, 0.5 * (star.left_tail + star.u)).w;
       const riemann::State star_r =
-          riemann::sample(solver, gas, sl, sr, star, 0.5 * (star.u + star.right_tail)).w;
+          riemann::sample<R>(gas, sl, sr, star, 0.5 * (star.u + star.right_tail)).w;
       const Vec<Dim> tl = l.v - ul * n, tr = r.v - ur * n;  // transverse velocities
       const Primitive<Dim> region[4] = {l,
                                         {star_l.rho, tl + star_l.u * n, star_l.p},

@@ -19,18 +19,15 @@ namespace {
 using testing::riemann_config;
 using testing::riemann_l1_rho;
 
-constexpr riemann::Solver kSolvers[] = {riemann::Solver::exact, riemann::Solver::hllc,
-                                        riemann::Solver::trrs, riemann::Solver::tsrs};
+constexpr std::string kSolvers[] = {"exact", "hllc", "trrs", "tsrs"};
 constexpr Method kMethods[] = {Method::grid_godunov, Method::grid_muscl, Method::grid_waf};
 
-std::string label(Method m, riemann::Solver s, Limiter l) {
-  return std::string(name_of(method_names, m)) + "/" +
-         std::string(name_of(riemann::solver_names, s)) + "/" +
-         std::string(name_of(limiter_names, l));
+std::string label(Method m, std::string s, std::string l) {
+  return std::string(name_of(method_names, m)) + "/" + std::string(s) + "/" + std::string(l);
 }
 
 /// L1(rho) against the exact solution at 100..800 cells; returns the fitted order.
-double sod_order(Method m, riemann::Solver s, Limiter l) {
+double sod_order(Method m, std::string s, std::string l) {
   const std::vector<int> n{100, 200, 400, 800};
   std::vector<double> err;
   for (int cells : n) {
@@ -51,16 +48,15 @@ TEST(GridEuler, SodConvergesForEveryMethodAndRiemannSolver) {
   // With a shock and a contact the L1 error converges at order <= 1 (the discontinuities
   // are O(dx) wide); first-order schemes smear the contact as dx^(1/2) (Leveque 2002, 8.7).
   for (Method m : kMethods)
-    for (riemann::Solver s : kSolvers) {
-      const double p =
-          sod_order(m, s, m == Method::grid_godunov ? Limiter::none : Limiter::vanleer);
-      EXPECT_GE(p, 0.5) << label(m, s, Limiter::vanleer);
-      EXPECT_LE(p, 1.2) << label(m, s, Limiter::vanleer);
+    for (std::string s : kSolvers) {
+      const double p = sod_order(m, s, m == Method::grid_godunov ? "none" : "vanleer");
+      EXPECT_GE(p, 0.5) << label(m, s, "vanleer");
+      EXPECT_LE(p, 1.2) << label(m, s, "vanleer");
     }
 }
 
 TEST(GridEuler, ObserveSeesTheStateAtEachOutputTimeExactly) {
-  RunConfig c = riemann_config(Method::grid_muscl, riemann::Solver::hllc, Limiter::vanleer, 100);
+  RunConfig c = riemann_config(Method::grid_muscl, "hllc", "vanleer", 100);
   c.scene.output_times = {0, 0.05, 0.1, 0.2};
   std::vector<Snapshot> seen;
   c.observe = [&](const Snapshot& s) { seen.push_back(s); };
@@ -74,10 +70,10 @@ TEST(GridEuler, ObserveSeesTheStateAtEachOutputTimeExactly) {
 
 TEST(GridEuler, MusclWithEveryTvdLimiterConvergesOnSod) {
   // The seed's MC limiter had no slope form, so MUSCL + MC stopped: here it must run.
-  for (Limiter l : {Limiter::minmod, Limiter::superbee, Limiter::mc}) {
-    const double p = sod_order(Method::grid_muscl, riemann::Solver::hllc, l);
-    EXPECT_GE(p, 0.5) << name_of(limiter_names, l);
-    EXPECT_LE(p, 1.2) << name_of(limiter_names, l);
+  for (std::string l : {"minmod", "superbee", "mc"}) {
+    const double p = sod_order(Method::grid_muscl, "hllc", l);
+    EXPECT_GE(p, 0.5) << l;
+    EXPECT_LE(p, 1.2) << l;
   }
 }
 
@@ -88,8 +84,8 @@ TEST(GridEuler, ExactSolverOnToroTest2Converges) {
   std::vector<int> n{100, 200, 400, 800};
   std::vector<double> err;
   for (int cells : n) {
-    const RunConfig c = riemann_config(Method::grid_godunov, riemann::Solver::exact, Limiter::none,
-                                       cells, left, right, 0.15);
+    const RunConfig c =
+        riemann_config(Method::grid_godunov, "exact", "none", cells, left, right, 0.15);
     const RunResult r = run(c);
     ASSERT_EQ(r.status, Status::ok) << r.reason;
     err.push_back(riemann_l1_rho(c, r.final));
@@ -108,7 +104,7 @@ TEST(GridEuler, PeriodicBoxConservesMassMomentumAndEnergy) {
   // far below 1e-13 of the totals after 1000 steps.
   for (int dim : {1, 2}) {
     for (Method m : kMethods) {
-      RunConfig c = riemann_config(m, riemann::Solver::hllc, Limiter::vanleer, dim == 1 ? 100 : 24);
+      RunConfig c = riemann_config(m, "hllc", "vanleer", dim == 1 ? 100 : 24);
       c.scene.dimension = dim;
       c.scene.t_end = 1000.0;  // long enough for max_steps to stop the run
       c.limits.max_steps = 1000;
@@ -146,7 +142,7 @@ TEST(GridEuler, PeriodicBoxConservesMassMomentumAndEnergy) {
 
 /// The 2D run of Sod along `axis` in a box long along that axis.
 RunResult sod_2d(Method m, int axis) {
-  RunConfig c = riemann_config(m, riemann::Solver::hllc, Limiter::vanleer, axis == 0 ? 100 : 4);
+  RunConfig c = riemann_config(m, "hllc", "vanleer", axis == 0 ? 100 : 4);
   c.scene.dimension = 2;
   c.scene.box =
       axis == 0 ? std::array<double, 3>{1.0, 0.04, 1} : std::array<double, 3>{0.04, 1.0, 1};
@@ -181,8 +177,8 @@ TEST(GridEuler, CircularExplosionIsSymmetric) {
   // roles of the x and y sweeps, so it holds up to the splitting error, which is part of the
   // discretisation error: the asymmetry must be well below the change between resolutions.
   const auto explosion = [](int n) {
-    RunConfig c = riemann_config(Method::grid_muscl, riemann::Solver::hllc, Limiter::vanleer, n,
-                                 {1.0, {0, 0, 0}, 1.0}, {0.125, {0, 0, 0}, 0.1}, 0.2);
+    RunConfig c = riemann_config(Method::grid_muscl, "hllc", "vanleer", n, {1.0, {0, 0, 0}, 1.0},
+                                 {0.125, {0, 0, 0}, 0.1}, 0.2);
     c.scene.dimension = 2;
     c.scene.box = {1, 1, 1};
     auto& ic = std::get<RiemannIC>(c.scene.initial);
@@ -219,8 +215,7 @@ TEST(GridEuler, CircularExplosionIsSymmetric) {
 
 TEST(GridEuler, SodAlongXAndAlongZAgreeIn3D) {
   const auto sod_3d = [](int axis) {
-    RunConfig c =
-        riemann_config(Method::grid_muscl, riemann::Solver::hllc, Limiter::mc, axis == 0 ? 50 : 3);
+    RunConfig c = riemann_config(Method::grid_muscl, "hllc", "mc", axis == 0 ? 50 : 3);
     c.scene.dimension = 3;
     c.scene.box = {0.06, 0.06, 0.06};
     c.scene.box[static_cast<std::size_t>(axis)] = 1.0;
@@ -234,21 +229,20 @@ TEST(GridEuler, SodAlongXAndAlongZAgreeIn3D) {
   for (int i = 0; i < 50; ++i)
     EXPECT_NEAR(x.final.densities[static_cast<std::size_t>(i)],
                 z.final.densities[static_cast<std::size_t>(i * 9)], 1e-14);
-  EXPECT_LT(
-      riemann_l1_rho(riemann_config(Method::grid_muscl, riemann::Solver::hllc, Limiter::mc, 50),
-                     [&] {
-                       Snapshot s = x.final;  // first x line as a 1D profile
-                       s.coordinates.resize(50);
-                       s.densities.resize(50);
-                       return s;
-                     }()),
-      0.02);
+  EXPECT_LT(riemann_l1_rho(riemann_config(Method::grid_muscl, "hllc", "mc", 50),
+                           [&] {
+                             Snapshot s = x.final;  // first x line as a 1D profile
+                             s.coordinates.resize(50);
+                             s.densities.resize(50);
+                             return s;
+                           }()),
+            0.02);
 }
 
 TEST(GridEuler, ReflectiveWallsKeepMassAndReverseTheFlow) {
   // Gas moving right into a wall: mass stays in the box and the wall shock moves left.
-  RunConfig c = riemann_config(Method::grid_muscl, riemann::Solver::exact, Limiter::minmod, 200,
-                               {1, {1, 0, 0}, 1}, {1, {1, 0, 0}, 1}, 0.3);
+  RunConfig c = riemann_config(Method::grid_muscl, "exact", "minmod", 200, {1, {1, 0, 0}, 1},
+                               {1, {1, 0, 0}, 1}, 0.3);
   c.scene.boundary[0] = {Boundary::reflective, Boundary::reflective};
   const RunResult r = run(c);
   ASSERT_EQ(r.status, Status::ok) << r.reason;
@@ -264,7 +258,7 @@ TEST(GridEuler, ReflectiveWallsKeepMassAndReverseTheFlow) {
 
 TEST(GridEuler, ConstantAccelerationOfAUniformGasIsExactForBothIntegrators) {
   for (Integrator integ : {Integrator::rk2, Integrator::rk4}) {
-    RunConfig c = riemann_config(Method::grid_muscl, riemann::Solver::hllc, Limiter::vanleer, 32);
+    RunConfig c = riemann_config(Method::grid_muscl, "hllc", "vanleer", 32);
     c.scene.dimension = 2;
     c.scene.t_end = 0.5;
     for (auto& axis : c.scene.boundary) axis = {Boundary::periodic, Boundary::periodic};
@@ -286,7 +280,7 @@ TEST(GridEuler, ConstantAccelerationOfAUniformGasIsExactForBothIntegrators) {
 }
 
 TEST(GridEuler, RadialSourcePushesGasOutwards) {
-  RunConfig c = riemann_config(Method::grid_godunov, riemann::Solver::hllc, Limiter::none, 20);
+  RunConfig c = riemann_config(Method::grid_godunov, "hllc", "none", 20);
   c.scene.dimension = 2;
   c.scene.t_end = 0.05;
   c.scene.initial = UniformIC{{1.0, {0, 0, 0}, 1.0}};
@@ -301,9 +295,8 @@ TEST(GridEuler, RadialSourcePushesGasOutwards) {
 }
 
 TEST(GridEuler, EndsExactlyAtTEnd) {
-  const RunResult r =
-      run(riemann_config(Method::grid_waf, riemann::Solver::hllc, Limiter::superbee, 77,
-                         {1.0, {0, 0, 0}, 1.0}, {0.125, {0, 0, 0}, 0.1}, 0.1234));
+  const RunResult r = run(riemann_config(Method::grid_waf, "hllc", "superbee", 77,
+                                         {1.0, {0, 0, 0}, 1.0}, {0.125, {0, 0, 0}, 0.1}, 0.1234));
   EXPECT_EQ(r.status, Status::ok) << r.reason;
   EXPECT_EQ(r.final.time, 0.1234);
   EXPECT_EQ(r.element_steps, r.steps * 77);
@@ -311,8 +304,8 @@ TEST(GridEuler, EndsExactlyAtTEnd) {
 
 TEST(GridEuler, UnphysicalStateEndsTheRunAsUnstableWithWhereAndWhen) {
   // Unlimited MUSCL on a pressure jump of 10^10 overshoots to negative pressure.
-  const RunConfig c = riemann_config(Method::grid_muscl, riemann::Solver::hllc, Limiter::none, 100,
-                                     {1, {0, 0, 0}, 1e4}, {1, {0, 0, 0}, 1e-6}, 0.01);
+  const RunConfig c = riemann_config(Method::grid_muscl, "hllc", "none", 100, {1, {0, 0, 0}, 1e4},
+                                     {1, {0, 0, 0}, 1e-6}, 0.01);
   const RunResult r = run(c);
   ASSERT_EQ(r.status, Status::unstable);
   EXPECT_NE(r.reason.find("cell"), std::string::npos) << r.reason;
@@ -322,7 +315,7 @@ TEST(GridEuler, UnphysicalStateEndsTheRunAsUnstableWithWhereAndWhen) {
 }
 
 TEST(GridEuler, LimitsEndTheRunAsFailed) {
-  RunConfig c = riemann_config(Method::grid_godunov, riemann::Solver::hllc, Limiter::none, 100);
+  RunConfig c = riemann_config(Method::grid_godunov, "hllc", "none", 100);
   c.limits.max_steps = 3;
   RunResult r = run(c);
   EXPECT_EQ(r.status, Status::failed);
@@ -345,7 +338,7 @@ void expect_error_naming(const RunConfig& c, const std::string& key) {
 }
 
 TEST(GridEuler, BadInputNamesTheKey) {
-  RunConfig c = riemann_config(Method::grid_muscl, riemann::Solver::hllc, Limiter::mc, 100);
+  RunConfig c = riemann_config(Method::grid_muscl, "hllc", "mc", 100);
   for (double cfl : {0.0, -0.5, 1.01, std::numeric_limits<double>::quiet_NaN()}) {
     RunConfig bad = c;
     bad.choice.cfl = cfl;

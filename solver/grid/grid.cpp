@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -21,6 +23,7 @@
 #include "solver/grid/euler.hpp"
 #include "solver/grid/sweep.hpp"
 #include "solver/ic/initial_state.hpp"
+#include "solver/loop.hpp"
 #include "solver/sources/sources.hpp"
 
 namespace hydro::grid {
@@ -143,23 +146,27 @@ void store(const Advection& sys, double q, double volume, Snapshot& s) {
 
 // --- The time loop, one for every system and scheme. ---
 
-template <class System, class Scheme>
+template <class State>
+using MakeFluxes = std::function<std::unique_ptr<LineFluxes<State>>()>;
+
+template <class System>
 class Simulation {
  public:
   using State = typename System::State;
 
-  Simulation(const RunConfig& config, System system, Scheme scheme)
+  /// `make_fluxes` makes the scheme's line fluxes, one per thread (each has its scratch).
+  Simulation(const RunConfig& config, System system, const MakeFluxes<State>& make_fluxes)
       : config_(config),
         scene_(config.scene),
         mesh_(config.scene, config.choice.resolution),
         system_(system),
-        scheme_(scheme),
         field_(sources::make_field(config.scene)) {
     cells_.resize(static_cast<std::size_t>(mesh_.cells));
     for (long c = 0; c < mesh_.cells; ++c)
       cells_[static_cast<std::size_t>(c)] =
           initial_state(system_, scene_, mesh_.centre(c), mesh_.dx[0]);
-    workers_.assign(static_cast<std::size_t>(std::max(1, config.threads)), Worker{scheme, {}});
+    workers_.resize(static_cast<std::size_t>(std::max(1, config.threads)));
+    for (Worker& w : workers_) w.fluxes = make_fluxes();
   }
 
   RunResult run() {
@@ -280,7 +287,7 @@ class Simulation {
 #pragma omp parallel num_threads(static_cast <int>(workers_.size()))
     {
       Worker& worker = workers_[static_cast<std::size_t>(omp_get_thread_num())];
-      Scheme& scheme = worker.scheme;
+      LineFluxes<State>& scheme = *worker.fluxes;
       Line<State>& line = worker.line;
       line.resize(n);
 #pragma omp for schedule(static)
@@ -334,21 +341,33 @@ class Simulation {
   const Scene& scene_;
   Mesh mesh_;
   System system_;
-  Scheme scheme_;
   sources::Field field_;
   std::vector<State> cells_;
-  /// Per thread: a copy of the scheme (its scratch) and a line buffer, kept across sweeps so
-  /// that no sweep allocates.
+  /// Per thread: the scheme's line fluxes (with their scratch) and a line buffer, kept
+  /// across sweeps so that no sweep allocates.
   struct Worker {
-    Scheme scheme;
+    std::unique_ptr<LineFluxes<State>> fluxes;
     Line<State> line;
   };
   std::vector<Worker> workers_;
 };
 
+/// Runs `system` with the line fluxes of scheme (a value copied for every thread).
 template <class System, class Scheme>
-RunResult simulate(const RunConfig& config, System system, Scheme scheme) {
-  return Simulation<System, Scheme>(config, system, scheme).run();
+RunResult simulate(const RunConfig& config, System system, const Scheme& scheme) {
+  const MakeFluxes<typename System::State> make = [&] {
+    return std::make_unique<FluxesOf<Scheme>>(scheme);
+  };
+  return Simulation<System>(config, system, make).run();
+}
+
+/// f.template operator()<R, L>() for the run's Riemann solver R and limiter L.
+template <class F>
+RunResult with_solver_and_limiter(const MethodChoice& m, F&& f) {
+  return riemann::with_solver(m.riemann, [&]<class R>() {
+    return reconstruction::with_limiter(m.limiter,
+                                        [&]<class L>() { return f.template operator()<R, L>(); });
+  });
 }
 
 template <int Dim>
@@ -358,11 +377,17 @@ RunResult run_euler(const RunConfig& config) {
   const Euler<Dim> system{gas};
   switch (m.method) {
     case Method::grid_godunov:
-      return simulate(config, system, GodunovScheme<Dim>{gas, m.riemann, {}});
+      return riemann::with_solver(m.riemann, [&]<class R>() {
+        return simulate(config, system, GodunovScheme<Dim, R>{gas, {}});
+      });
     case Method::grid_muscl:
-      return simulate(config, system, MusclScheme<Dim>{gas, m.riemann, m.limiter, {}, {}, {}});
+      return with_solver_and_limiter(m, [&]<class R, class L>() {
+        return simulate(config, system, MusclScheme<Dim, R, L>{gas, {}, {}, {}});
+      });
     case Method::grid_waf:
-      return simulate(config, system, WafScheme<Dim>{gas, m.riemann, m.limiter, {}, {}});
+      return with_solver_and_limiter(m, [&]<class R, class L>() {
+        return simulate(config, system, WafScheme<Dim, R, L>{gas, {}, {}});
+      });
     default:
       break;
   }
@@ -373,14 +398,17 @@ RunResult run_euler(const RunConfig& config) {
 RunResult run_advection(const RunConfig& config) {
   const double a = std::get<AdvectionIC>(config.scene.initial).velocity;
   const Advection system{a};
-  const Limiter lim = config.choice.limiter;
   switch (config.choice.method) {
     case Method::advection_pwconst:
       return simulate(config, system, PwconstScheme{a});
     case Method::advection_pwlin:
-      return simulate(config, system, PwlinScheme{a, lim});
+      return reconstruction::with_limiter(config.choice.limiter, [&]<class L>() {
+        return simulate(config, system, PwlinScheme<L>{a});
+      });
     case Method::advection_waf:
-      return simulate(config, system, WafAdvectionScheme{a, lim});
+      return reconstruction::with_limiter(config.choice.limiter, [&]<class L>() {
+        return simulate(config, system, WafAdvectionScheme<L>{a});
+      });
     default:
       break;
   }

@@ -1,7 +1,7 @@
 #pragma once
 // Finite-volume baselines on a uniform grid: the Euler solvers grid-godunov, grid-waf,
 // grid-muscl and the linear advection solvers advection-pwconst, -pwlin, -waf.
-#include "solver/run.hpp"
+#include "solver/run_config.hpp"
 
 namespace hydro::grid {
 

@@ -10,7 +10,7 @@
 namespace hydro::grid::testing {
 
 /// A 1D Riemann problem in [0, 1] with the discontinuity at 0.5 (Sod 1978 by default).
-inline RunConfig riemann_config(Method method, riemann::Solver solver, Limiter limiter,
+inline RunConfig riemann_config(Method method, std::string solver, std::string limiter,
                                 int resolution, GasState left = {1.0, {0, 0, 0}, 1.0},
                                 GasState right = {0.125, {0, 0, 0}, 0.1}, double t_end = 0.2) {
   RunConfig c;
@@ -37,12 +37,11 @@ inline double riemann_l1_rho(const RunConfig& config, const Snapshot& s) {
   const IdealGas gas{config.scene.gamma};
   const riemann::State l{ic.left.rho, ic.left.v[0], ic.left.p};
   const riemann::State r{ic.right.rho, ic.right.v[0], ic.right.p};
-  const riemann::Star star = riemann::solve(riemann::Solver::exact, gas, l, r);
+  const riemann::Star star = riemann::solve<riemann::Exact>(gas, l, r);
   double sum = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const double xi = (s.coordinates[i][0] - ic.x0) / s.time;
-    sum += std::abs(s.densities[i] -
-                    riemann::sample(riemann::Solver::exact, gas, l, r, star, xi).w.rho);
+    sum += std::abs(s.densities[i] - riemann::sample<riemann::Exact>(gas, l, r, star, xi).w.rho);
   }
   return sum / static_cast<double>(s.size());
 }

@@ -5,9 +5,10 @@
 // it; schemes differ only in how they compute the face fluxes F (their fluxes() member).
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "solver/run.hpp"
+#include "solver/scene.hpp"
 
 namespace hydro::grid {
 
@@ -75,10 +76,30 @@ void fill_ghosts(const System& system, const std::array<Boundary, 2>& bc, int ax
   }
 }
 
+/// The face fluxes of a line by one scheme, behind one virtual call per line: the driver is
+/// compiled once per system and dimension, and each scheme, with its Riemann solver and
+/// limiter as types, once on its own (grid.cpp picks it once per run).
+template <class State>
+struct LineFluxes {
+  virtual ~LineFluxes() = default;
+  /// The n + 1 face fluxes of `line` (ghosts filled) for a step dt_dx = dt / dx along `axis`.
+  virtual void fluxes(int axis, double dt_dx, Line<State>& line) = 0;
+};
+
+/// A scheme type (a struct with State and fluxes()) as LineFluxes.
+template <class Scheme>
+struct FluxesOf final : LineFluxes<typename Scheme::State> {
+  explicit FluxesOf(Scheme s) : scheme(std::move(s)) {}
+  void fluxes(int axis, double dt_dx, Line<typename Scheme::State>& line) override {
+    scheme.fluxes(axis, dt_dx, line);
+  }
+  Scheme scheme;  ///< with its scratch: one per thread
+};
+
 /// Advances the interior of `line` (ghosts filled) by dt with the face fluxes of `scheme`
 /// along `axis`; dt_dx = dt / dx.
-template <class Scheme, class State>
-void sweep(Scheme& scheme, int axis, double dt_dx, Line<State>& line) {
+template <class State>
+void sweep(LineFluxes<State>& scheme, int axis, double dt_dx, Line<State>& line) {
   scheme.fluxes(axis, dt_dx, line);
   for (int i = 0; i < line.n; ++i) {
     const auto c = static_cast<std::size_t>(kGhosts + i);

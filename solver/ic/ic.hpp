@@ -12,7 +12,8 @@
 #include <optional>
 
 #include "solver/particles/particles.hpp"
-#include "solver/run.hpp"
+#include "solver/scene.hpp"
+#include "solver/snapshot.hpp"
 
 namespace hydro::ic {
 

@@ -5,7 +5,7 @@
 // each), and the scalar profile of the linear advection equation.
 #include <array>
 
-#include "solver/run.hpp"
+#include "solver/scene.hpp"
 
 namespace hydro::ic {
 

@@ -22,7 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "solver/run.hpp"
+#include "solver/scene.hpp"
+#include "solver/snapshot.hpp"
 
 namespace hydro::ic {
 

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "solver/run.hpp"
+#include "solver/scene.hpp"
 
 namespace hydro::io {
 

@@ -5,7 +5,7 @@
 // and, for grid runs, group Grid with the cell shape.
 #include <filesystem>
 
-#include "solver/run.hpp"
+#include "solver/snapshot.hpp"
 
 namespace hydro::io {
 

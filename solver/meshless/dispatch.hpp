@@ -2,7 +2,7 @@
 // The per-dimension entry points of meshless.cpp's dispatch, each in its own file
 // (meshless_1d.cpp, meshless_2d.cpp, meshless_3d.cpp) so that the six kernel instantiations
 // of one dimension compile apart from the others.
-#include "solver/run.hpp"
+#include "solver/run_config.hpp"
 
 namespace hydro::meshless::detail {
 

@@ -38,8 +38,7 @@ void describe(const RunConfig& config, RunResult& result) {
            ? "; dual energy (pressure from the entropy where the thermal energy is below "
              "meshless.dual_energy of E)"
            : "") +
-      "; " + std::string(name_of(riemann::solver_names, m.riemann)) + " Riemann solver, " +
-      std::string(name_of(limiter_names, m.limiter)) + " limiter" +
+      "; " + m.riemann + " Riemann solver, " + m.limiter + " limiter" +
       (m.meshless.pairwise_limiter ? " + Hopkins pairwise limiter" : "") +
       "; MUSCL-Hancock step, global dt = 2 cfl V^(1/dim) / v_sig (V^(1/dim) = spacing)";
   result.parameters.insert(

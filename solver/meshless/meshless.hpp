@@ -1,7 +1,7 @@
 #pragma once
 // The meshless Godunov methods mfv and mfm (Hopkins 2015) of the harness. The scheme is
 // scheme.hpp, the time loop simulation.hpp (on the shared particle loop and driver).
-#include "solver/run.hpp"
+#include "solver/run_config.hpp"
 
 namespace hydro::meshless {
 

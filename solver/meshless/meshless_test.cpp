@@ -31,7 +31,7 @@ RunConfig periodic(int dim, double t_end, int resolution, Method method,
   return particles::test_scenes::periodic(dim, t_end, resolution, method, kernel, 0.4);
 }
 
-RunConfig sod(int resolution, Method method, riemann::Solver solver,
+RunConfig sod(int resolution, Method method, std::string solver,
               const std::string& kernel = "cubic-spline") {
   RunConfig c = particles::test_scenes::sod(resolution, method, kernel, 0.4);
   c.choice.riemann = solver;
@@ -311,7 +311,7 @@ TEST(Meshless, FaceClosureKeepsAUniformGasOnRandomParticlesUniform) {
 }
 
 template <class K>
-void expect_conserved(Method method, riemann::Solver solver) {
+void expect_conserved(Method method, std::string solver) {
   // A shearing, compressing flow with pressure jumps on a jittered lattice: every pair flux
   // is computed bit-identically from both sides and applied with opposite signs, so the
   // totals change only by the rounding of the sums (1e-16 relative per term; 40 steps of
@@ -355,16 +355,16 @@ void expect_conserved(Method method, riemann::Solver solver) {
 }
 
 TEST(Meshless, MassMomentumEnergyConservedToRoundOff) {
-  expect_conserved<CubicSpline<1>>(Method::mfv, riemann::Solver::hllc);
-  expect_conserved<CubicSpline<1>>(Method::mfm, riemann::Solver::exact);
-  expect_conserved<WendlandC4<2>>(Method::mfv, riemann::Solver::exact);
-  expect_conserved<WendlandC4<2>>(Method::mfm, riemann::Solver::hllc);
-  expect_conserved<CubicSpline<3>>(Method::mfm, riemann::Solver::trrs);
-  expect_conserved<CubicSpline<3>>(Method::mfv, riemann::Solver::tsrs);
+  expect_conserved<CubicSpline<1>>(Method::mfv, "hllc");
+  expect_conserved<CubicSpline<1>>(Method::mfm, "exact");
+  expect_conserved<WendlandC4<2>>(Method::mfv, "exact");
+  expect_conserved<WendlandC4<2>>(Method::mfm, "hllc");
+  expect_conserved<CubicSpline<3>>(Method::mfm, "trrs");
+  expect_conserved<CubicSpline<3>>(Method::mfv, "tsrs");
 }
 
 TEST(Meshless, MfmKeepsParticleMassesExactly) {
-  RunConfig c = sod(100, Method::mfm, riemann::Solver::hllc);
+  RunConfig c = sod(100, Method::mfm, "hllc");
   c.scene.t_end = 0.05;
   Simulation<CubicSpline<1>> sim(c);
   const std::vector<double> m0 = ic::from_scene(c.scene, 100).masses;
@@ -407,7 +407,7 @@ TEST(Meshless, SodConvergesAgainstExactSolution) {
   // contact smeared over ~n^(1/2) particles the L1 order of rho is in [0.5, 1.2].
   const std::vector<int> res{100, 200, 400, 800};
   for (Method method : {Method::mfm, Method::mfv})
-    for (riemann::Solver solver : {riemann::Solver::hllc, riemann::Solver::exact}) {
+    for (std::string solver : {"hllc", "exact"}) {
       std::vector<double> l1;
       for (int n : res) {
         const RunResult r = run(sod(n, method, solver));
@@ -418,9 +418,8 @@ TEST(Meshless, SodConvergesAgainstExactSolution) {
       const double order = fitted_order(res, l1);
       EXPECT_GE(order, 0.5);
       EXPECT_LE(order, 1.2);
-      std::cout << name_of(method_names, method) << " " << name_of(riemann::solver_names, solver)
-                << ": L1(rho) " << l1[0] << " " << l1[1] << " " << l1[2] << " " << l1[3]
-                << " order " << order << "\n";
+      std::cout << name_of(method_names, method) << " " << solver << ": L1(rho) " << l1[0] << " "
+                << l1[1] << " " << l1[2] << " " << l1[3] << " order " << order << "\n";
     }
 }
 
@@ -431,7 +430,7 @@ TEST(Meshless, SodConvergesAgainstExactSolution) {
 double sound_wave_l1(int n, Method method, FaceClosure closure, double amplitude, double eta) {
   RunConfig c = periodic(1, 1.0, n, method);
   c.choice.eta = eta;
-  c.choice.limiter = Limiter::none;
+  c.choice.limiter = "none";
   c.choice.meshless.pairwise_limiter = false;
   c.choice.meshless.face_closure = closure;
   const double cs = std::sqrt(c.scene.gamma), k = 2 * std::numbers::pi;
@@ -594,7 +593,7 @@ TEST(Meshless, WideKernelsAreStableAtTheCaseCfl) {
   // wendland-c6; on the spacing c dt / dx <= 0.8 < 1, the MUSCL-Hancock bound.
   for (Method method : {Method::mfm, Method::mfv})
     for (const char* kernel : {"quintic-spline", "wendland-c4", "wendland-c6"}) {
-      RunConfig c = sod(400, method, riemann::Solver::hllc, kernel);
+      RunConfig c = sod(400, method, "hllc", kernel);
       c.choice.cfl = 0.8;
       const RunResult r = run(c);
       EXPECT_EQ(r.status, Status::ok) << kernel << " " << r.reason;
@@ -623,7 +622,7 @@ TEST(Meshless, DegenerateArrangementIsUnstableWithReason) {
 }
 
 TEST(Meshless, SameResultForAnyThreadCount) {
-  RunConfig c = sod(400, Method::mfv, riemann::Solver::hllc);
+  RunConfig c = sod(400, Method::mfv, "hllc");
   const RunResult one = run(c);
   c.threads = 2;
   const RunResult two = run(c);
@@ -645,7 +644,7 @@ TEST(Meshless, FaceClosureGivesTheSameResultForAnyThreadCount) {
 }
 
 TEST(Meshless, EndsExactlyAtTEndAndNamesItsFormulation) {
-  const RunResult r = run(sod(100, Method::mfm, riemann::Solver::hllc));
+  const RunResult r = run(sod(100, Method::mfm, "hllc"));
   EXPECT_EQ(r.final.time, 0.2);
   EXPECT_EQ(r.element_steps, r.steps * static_cast<long long>(r.final.size()));
   EXPECT_NE(r.formulation.find("MFM"), std::string::npos);
@@ -732,16 +731,16 @@ TEST(Meshless, ReflectiveWallIsTheMirrorOfAPeriodicBox) {
 }
 
 TEST(Meshless, BadInputIsAnError) {
-  RunConfig c = sod(100, Method::mfm, riemann::Solver::hllc);
+  RunConfig c = sod(100, Method::mfm, "hllc");
   c.choice.kernel = "no-such-kernel";
   EXPECT_THROW(run(c), Error);
-  c = sod(100, Method::mfv, riemann::Solver::hllc);
+  c = sod(100, Method::mfv, "hllc");
   c.scene.boundary[0] = {Boundary::reflective, Boundary::periodic};
   EXPECT_THROW(run(c), Error);
-  c = sod(100, Method::mfv, riemann::Solver::hllc);
+  c = sod(100, Method::mfv, "hllc");
   c.choice.method = Method::sph;
   EXPECT_THROW(run(c), Error);
-  c = sod(100, Method::mfv, riemann::Solver::hllc);
+  c = sod(100, Method::mfv, "hllc");
   c.choice.meshless.condition_limit = 0.5;
   EXPECT_THROW(run(c), Error);
 }

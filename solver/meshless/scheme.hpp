@@ -28,23 +28,26 @@
 //
 // The driver computes each pair's flux once (the lower index as the left state) and applies
 // it with opposite signs to both particles: mass, momentum and energy are conserved to
-// round-off.
+// round-off. The face fluxes of one particle's pairs are one call of a function picked once
+// per run (Scheme::face_fluxes, face_fluxes.hpp), compiled with the Riemann solver, the
+// limiter and MFV or MFM as template parameters: nothing is switched per face.
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 #include "solver/gas/ideal_gas.hpp"
-#include "solver/grid/limiters.hpp"
 #include "solver/meshless/face_closure.hpp"
+#include "solver/meshless/options.hpp"
 #include "solver/particles/driver.hpp"
 #include "solver/particles/particles.hpp"
+#include "solver/reconstruction/limiters.hpp"
 #include "solver/riemann/riemann.hpp"
-#include "solver/run.hpp"
 
 namespace hydro::meshless {
 
@@ -144,8 +147,6 @@ struct Scheme {
 
   IdealGas gas;
   bool finite_mass = true;  ///< MFM; false is MFV
-  riemann::Solver solver = riemann::Solver::hllc;
-  Limiter limiter = Limiter::vanleer;
   MeshlessOptions options;
   double cfl = 0.4;
   double half_dt = 0;  ///< face states are predicted this far in time (dt / 2)
@@ -283,8 +284,22 @@ struct Scheme {
   };
   using ForceTerm = Flux;
 
-  Flux force_term(const P& p, const Pair& pr) const {
-    return face_flux(p, Side{pr.i, pr.W_i, pr.dW_i}, Side{pr.j, pr.W_j, pr.dW_j}, pr.dx, pr.r);
+  /// The face fluxes of particle i's pairs (i, j > i), written to out[0 ..): face_flux with
+  /// the run's Riemann solver, limiter and MFV or MFM compiled in (face_fluxes.hpp picks
+  /// face_fluxes_of once per run).
+  using FaceFluxes = void (*)(const Scheme&, const P&, std::span<const Pair>, Flux*);
+  FaceFluxes face_fluxes = nullptr;
+
+  void force_terms(const P& p, std::span<const Pair> pairs, Flux* out) const {
+    face_fluxes(*this, p, pairs, out);
+  }
+
+  /// face_flux for each pair, with the Riemann solver R, the limiter L and MFM or MFV.
+  template <class R, class L, bool FiniteMass>
+  static void face_fluxes_of(const Scheme& s, const P& p, std::span<const Pair> pairs, Flux* out) {
+    for (const Pair& pr : pairs)
+      *out++ = s.face_flux<R, L, FiniteMass>(p, Side{pr.i, pr.W_i, pr.dW_i},
+                                             Side{pr.j, pr.W_j, pr.dW_j}, pr.dx, pr.r);
   }
 
   void add_force(ForceSum& s, const P&, std::size_t, std::size_t, const Flux& f, bool lower) const {
@@ -424,6 +439,7 @@ struct Scheme {
   /// limited, then predicted dt/2 in time in the frame of the face moving at w (the
   /// MUSCL-Hancock step Hopkins 2015 uses), and boosted into that frame. Falls back to first
   /// order if unphysical.
+  template <class L>
   S face_state(const P& p, std::size_t k, const S& other, const Vec<Dim>& to_partner, double s,
                const Vec<Dim>& w) const {
     const auto& f = p.fields;
@@ -443,7 +459,7 @@ struct Scheme {
       // such a copy.
       for (int c = 0; c < Dim + 2; ++c) {
         const double jump = other[c] - q[c];
-        double d = s * grid::limited_slope(limiter, 2 * along[c] - jump, jump);
+        double d = s * reconstruction::limited_slope<L>(2 * along[c] - jump, jump);
         if (options.pairwise_limiter) d = pairwise_limit(q[c], other[c], q[c] + d, s) - q[c];
         face[c] = q[c] + d + drift[c];
       }
@@ -454,6 +470,7 @@ struct Scheme {
   }
 
   /// F_ab . A_ab: what particle a loses to b per unit time (Hopkins 2015, sect. 2).
+  template <class R, class L, bool FiniteMass>
   Flux face_flux(const P& p, const Side& a, const Side& b, const Vec<Dim>& dx, double r) const {
     Flux out;
     const auto& f = p.fields;
@@ -479,33 +496,33 @@ struct Scheme {
       out.bad = true;
       return out;
     }
-    const S left = face_state(p, a.k, f.W[b.k], Vec<Dim>(-dx), s, w);
-    const S right = face_state(p, b.k, f.W[a.k], dx, 1 - s, w);
+    const S left = face_state<L>(p, a.k, f.W[b.k], Vec<Dim>(-dx), s, w);
+    const S right = face_state<L>(p, b.k, f.W[a.k], dx, 1 - s, w);
     // Both states are physical (face_state keeps them so) and n is finite: the Riemann
     // solvers' input checks are skipped.
     const riemann::State l{left[0], left.template segment<Dim>(1).dot(n), left[Dim + 1]};
     const riemann::State rr{right[0], right.template segment<Dim>(1).dot(n), right[Dim + 1]};
-    if (finite_mass) {
+    if constexpr (FiniteMass) {
       // MFM: the face rides on the contact (speed u* in the frame of w): no mass flux, the
       // momentum flux p* n and the work p* (w . n + u*) (Hopkins 2015, sect. 2, MFM).
-      const riemann::Contact star = riemann::contact_unchecked(solver, gas, l, rr);
+      const riemann::Contact star = riemann::contact_unchecked<R>(gas, l, rr);
       out.momentum = (area * star.p) * n;
       out.energy = area * star.p * (w.dot(n) + star.u);
-      return out;
-    }
-    // MFV: the Godunov flux in the frame of w, boosted back to the lab frame.
-    Primitive<Dim> wl{left[0], left.template segment<Dim>(1), left[Dim + 1]};
-    Primitive<Dim> wr{right[0], right.template segment<Dim>(1), right[Dim + 1]};
-    const Conserved<Dim> F =
-        riemann::with_transverse<Dim>(riemann::flux_unchecked(solver, gas, l, rr), wl, wr, n);
-    out.mass = area * F.rho;
-    out.momentum = area * (F.momentum + F.rho * w);
-    out.energy = area * (F.energy + w.dot(F.momentum) + 0.5 * w.squaredNorm() * F.rho);
-    // The mass carries the entropy of its upwind particle (first order: the dual-energy
-    // switch uses it only where the pressure barely matters).
-    if (options.dual_energy > 0) {
-      const std::size_t upwind = out.mass > 0 ? a.k : b.k;
-      out.entropy = out.mass * f.entropy[upwind] / p.m[upwind];
+    } else {
+      // MFV: the Godunov flux in the frame of w, boosted back to the lab frame.
+      Primitive<Dim> wl{left[0], left.template segment<Dim>(1), left[Dim + 1]};
+      Primitive<Dim> wr{right[0], right.template segment<Dim>(1), right[Dim + 1]};
+      const Conserved<Dim> F =
+          riemann::with_transverse<Dim>(riemann::flux_unchecked<R>(gas, l, rr), wl, wr, n);
+      out.mass = area * F.rho;
+      out.momentum = area * (F.momentum + F.rho * w);
+      out.energy = area * (F.energy + w.dot(F.momentum) + 0.5 * w.squaredNorm() * F.rho);
+      // The mass carries the entropy of its upwind particle (first order: the dual-energy
+      // switch uses it only where the pressure barely matters).
+      if (options.dual_energy > 0) {
+        const std::size_t upwind = out.mass > 0 ? a.k : b.k;
+        out.entropy = out.mass * f.entropy[upwind] / p.m[upwind];
+      }
     }
     return out;
   }

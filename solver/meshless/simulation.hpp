@@ -14,11 +14,12 @@
 #include "solver/first_error.hpp"
 #include "solver/ic/ic.hpp"
 #include "solver/kernels/kernels.hpp"
+#include "solver/loop.hpp"
+#include "solver/meshless/face_fluxes.hpp"
 #include "solver/meshless/scheme.hpp"
 #include "solver/particles/driver.hpp"
 #include "solver/particles/ghosts.hpp"
 #include "solver/particles/simulation.hpp"
-#include "solver/run.hpp"
 #include "solver/sources/sources.hpp"
 
 namespace hydro::meshless {
@@ -130,8 +131,7 @@ class Simulation {
     S s;
     s.gas = IdealGas{config.scene.gamma};
     s.finite_mass = config.choice.method == Method::mfm;
-    s.solver = config.choice.riemann;
-    s.limiter = config.choice.limiter;
+    s.face_fluxes = face_fluxes<Dim>(config.choice.riemann, config.choice.limiter, s.finite_mass);
     s.options = config.choice.meshless;
     s.cfl = config.choice.cfl;
     return s;

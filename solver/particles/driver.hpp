@@ -34,6 +34,7 @@
 #include <concepts>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -69,7 +70,9 @@ struct Pair {
 /// The phases of a particle scheme (SWIFT's hydro.h / hydro_iact.h, checked by the compiler).
 /// `Sum` types are per-particle accumulators that the driver value-initialises, hands to the
 /// pair function of each neighbour and then to the matching end function. The force pass is
-/// symmetric: `force_term` computes the pair's term once, for the pair (i, j) with i < j, and
+/// symmetric: `force_term` computes the pair's term once, for the pair (i, j) with i < j (or
+/// `force_terms(p, pairs, out)` those of all pairs (i, j > i) of one particle i at once, for
+/// a scheme that picked its pair function once per run and calls it per particle), and
 /// `add_force(sum, p, k, other, term, lower)` adds it to particle k's sum (`lower`: k is the
 /// pair's i). `check` returns an
 /// empty view for a physical particle, else what is wrong (the driver adds where and raises
@@ -86,14 +89,20 @@ concept Scheme = FieldBlock<typename S::Fields> &&
   s.density_pair(ds, cp, pair);
   s.end_density(p, i, ds);
   s.prepare_force(p, i);
-  { s.force_term(cp, pair) } -> std::same_as<typename S::ForceTerm>;
   s.add_force(fs, cp, i, i, std::declval<const typename S::ForceTerm&>(), true);
   s.end_force(p, i, fs);
   s.kick(p, i, dt);
   s.drift(p, i, dt);
   { s.time_step(cp, i) } -> std::convertible_to<double>;
   { s.check(cp, i) } -> std::convertible_to<std::string_view>;
-} &&(!S::needs_gradient_pass ||
+} &&(
+    requires(const S s, const Particles<Dim, typename S::Fields>& cp, const Pair<Dim>& pair) {
+      { s.force_term(cp, pair) } -> std::same_as<typename S::ForceTerm>;
+    } ||
+    requires(const S s, const Particles<Dim, typename S::Fields>& cp,
+             std::span<const Pair<Dim>> pairs,
+             typename S::ForceTerm* out) { s.force_terms(cp, pairs, out); }) &&
+    (!S::needs_gradient_pass ||
      requires(const S s, Particles<Dim, typename S::Fields>& p,
               const Particles<Dim, typename S::Fields>& cp, std::size_t i, const Pair<Dim>& pair,
               typename S::GradientSum& gs) {
@@ -330,15 +339,28 @@ requires(K::dimension == Dim) class Driver {
     // Each pair's term once, by its lower index (ghosts come after the real particles); a
     // NumericalFailure of a pair (a Riemann solver that does not converge) names that particle.
     terms_.resize(pass_.index.size());
-    parallel_for(n, options_.threads, [&](long ii) {
+    parallel_for_with<std::vector<Pair<Dim>>>(n, options_.threads, [&](auto& pairs, long ii) {
       const auto i = static_cast<std::size_t>(ii);
       try {
-        for (std::size_t k = pass_.offset[i]; k < pass_.offset[i + 1]; ++k) {
-          const std::uint32_t j = pass_.index[k];
-          if (j <= i) continue;
-          Pair<Dim> pr;
-          force_pair(p, i, j, pr);
-          terms_[k] = s.force_term(p, pr);
+        if constexpr (requires { s.force_terms(p, std::span<const Pair<Dim>>(pairs), nullptr); }) {
+          // The lists ascend in j: the pairs j > i are the end of i's entries.
+          std::size_t first = pass_.offset[i + 1];
+          pairs.clear();
+          for (std::size_t k = pass_.offset[i]; k < pass_.offset[i + 1]; ++k) {
+            const std::uint32_t j = pass_.index[k];
+            if (j <= i) continue;
+            first = std::min(first, k);
+            force_pair(p, i, j, pairs.emplace_back());
+          }
+          s.force_terms(p, std::span<const Pair<Dim>>(pairs), terms_.data() + first);
+        } else {
+          for (std::size_t k = pass_.offset[i]; k < pass_.offset[i + 1]; ++k) {
+            const std::uint32_t j = pass_.index[k];
+            if (j <= i) continue;
+            Pair<Dim> pr;
+            force_pair(p, i, j, pr);
+            terms_[k] = s.force_term(p, pr);
+          }
         }
       } catch (const NumericalFailure& e) {
         throw NumericalFailure(std::string(e.what()) + " at " + where(p, i));

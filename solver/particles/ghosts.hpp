@@ -12,7 +12,7 @@
 
 #include "solver/error.hpp"
 #include "solver/particles/particles.hpp"
-#include "solver/run.hpp"
+#include "solver/scene.hpp"
 
 namespace hydro::particles {
 

@@ -16,10 +16,10 @@
 
 #include "solver/error.hpp"
 #include "solver/first_error.hpp"
+#include "solver/loop.hpp"
 #include "solver/particles/cell_grid.hpp"
 #include "solver/particles/driver.hpp"
 #include "solver/particles/particles.hpp"
-#include "solver/run.hpp"
 #include "solver/sources/sources.hpp"
 
 namespace hydro::particles {

@@ -7,7 +7,7 @@
 #include "solver/gas/ideal_gas.hpp"
 #include "solver/kernels/by_name.hpp"
 #include "solver/riemann/riemann.hpp"
-#include "solver/run.hpp"
+#include "solver/run_config.hpp"
 
 namespace hydro::particles::test_scenes {
 
@@ -26,7 +26,7 @@ inline RunConfig periodic(int dim, double t_end, int resolution, Method method,
   c.choice.resolution = resolution;
   c.choice.eta = kernels::default_eta(kernel, dim);
   c.choice.cfl = cfl;
-  c.choice.riemann = riemann::Solver::hllc;
+  c.choice.riemann = "hllc";
   return c;
 }
 
@@ -49,14 +49,13 @@ inline RunConfig sod(int resolution, Method method, const std::string& kernel, d
 inline double sod_l1_rho(const Snapshot& s) {
   const IdealGas gas{1.4};
   const riemann::State left{1.0, 0, 1.0}, right{0.125, 0, 0.1};
-  const auto star = riemann::solve(riemann::Solver::exact, gas, left, right);
+  const auto star = riemann::solve<riemann::Exact>(gas, left, right);
   double sum = 0;
   int n = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const double x = s.coordinates[i][0];
     if (x < 0.5 || x > 1.5) continue;
-    const auto w =
-        riemann::sample(riemann::Solver::exact, gas, left, right, star, (x - 1) / s.time);
+    const auto w = riemann::sample<riemann::Exact>(gas, left, right, star, (x - 1) / s.time);
     sum += std::abs(s.densities[i] - w.w.rho);
     ++n;
   }

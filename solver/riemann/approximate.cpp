@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solver/riemann/detail.hpp"
+#include "solver/riemann/trrs.hpp"
+#include "solver/riemann/tsrs.hpp"
 
 namespace hydro::riemann::detail {
 
@@ -40,8 +41,14 @@ double adaptive_nonlinear_pressure(const IdealGas& gas, const State& left, const
   return p_ts > 0 && std::isfinite(p_ts) ? p_ts : trrs_pressure(gas, left, right, a);
 }
 
-Contact trrs_contact(const IdealGas& gas, const State& left, const State& right,
-                     const SoundSpeeds& a) {
+}  // namespace hydro::riemann::detail
+
+namespace hydro::riemann {
+
+using namespace detail;
+
+Contact Trrs::contact(const IdealGas& gas, const State& left, const State& right,
+                      const SoundSpeeds& a) {
   const double g = gas.gamma;
   const double z = (g - 1) / (2 * g);
   const double p = trrs_pressure(gas, left, right, a);
@@ -51,13 +58,13 @@ Contact trrs_contact(const IdealGas& gas, const State& left, const State& right,
   return {p, u};
 }
 
-Contact tsrs_contact(const IdealGas& gas, const State& left, const State& right,
-                     const SoundSpeeds& a) {
+Contact Tsrs::contact(const IdealGas& gas, const State& left, const State& right,
+                      const SoundSpeeds& a) {
   const double p = tsrs_pressure(gas, left, right, a);
   // For strong rarefactions the two-shock estimate can be non-positive; there the data are
   // far from two shocks, and Toro's adaptive solver (9.5) would pick TRRS, which is positive
   // whenever there is no vacuum. So does this one.
-  if (!(p > 0)) return trrs_contact(gas, left, right, a);
+  if (!(p > 0)) return Trrs::contact(gas, left, right, a);
   const double p0 = std::max(0.0, pvrs_pressure(left, right, a));
   const double g_l = shock_coefficient(gas, left, p0), g_r = shock_coefficient(gas, right, p0);
   const double u =
@@ -65,4 +72,4 @@ Contact tsrs_contact(const IdealGas& gas, const State& left, const State& right,
   return {p, u};
 }
 
-}  // namespace hydro::riemann::detail
+}  // namespace hydro::riemann

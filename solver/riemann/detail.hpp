@@ -1,13 +1,15 @@
 #pragma once
-// Pieces shared by the four Riemann solvers (internal to solver/riemann): the exact wave
-// curves of Toro 2009 chapter 4, the vacuum solution (Toro 4.6), the PVRS estimate and the
-// physical flux. One place for each, so that no solver carries its own copy. The tests and
+// Pieces shared by the Riemann solvers (internal to solver/riemann): the exact wave curves of
+// Toro 2009 chapter 4, the vacuum solution (Toro 4.6), the PVRS estimate, the physical flux,
+// and OnWaveCurves, which completes a solver that gives only p* and u*. One place for each,
+// so that no solver carries its own copy. The tests and
 // estimates every HLLC flux needs (sound speeds, vacuum test, PVRS, the adaptive choice) are
 // inline here so that the solvers inline them; the pow-based TRRS/TSRS estimates are not.
 #include <algorithm>
 #include <cmath>
 
-#include "solver/riemann/riemann.hpp"
+#include "solver/error.hpp"
+#include "solver/riemann/state.hpp"
 
 namespace hydro::riemann::detail {
 
@@ -111,23 +113,37 @@ inline Flux physical_flux(const IdealGas& gas, const State& w, bool left_of_cont
   return physical_flux(w, total_energy(gas, w), left_of_contact);
 }
 
-/// The four solvers' star pressure and velocity of a problem without vacuum (exact.cpp,
-/// hllc.cpp, approximate.cpp); the exact one throws NumericalFailure if Newton fails.
-Contact exact_contact(const IdealGas& gas, const State& left, const State& right,
-                      const SoundSpeeds& a);
-Contact trrs_contact(const IdealGas& gas, const State& left, const State& right,
-                     const SoundSpeeds& a);
-Contact tsrs_contact(const IdealGas& gas, const State& left, const State& right,
-                     const SoundSpeeds& a);
-Contact hllc_contact(const IdealGas& gas, const State& left, const State& right,
-                     const SoundSpeeds& a);
-/// The HLLC star of a problem without vacuum, its densities from its wave speeds (10.39).
-Star hllc_star(const IdealGas& gas, const State& left, const State& right, const SoundSpeeds& a);
+/// The star region of a problem on checked states: the exact vacuum solution where there is
+/// vacuum, else the solver R's own.
+template <class R>
+Star solve_checked(const IdealGas& gas, const State& left, const State& right) {
+  const SoundSpeeds a = sound_speeds(gas, left, right);
+  if (has_vacuum(gas, left, right, a)) return vacuum_star(gas, left, right);
+  return R::star(gas, left, right, a);
+}
 
-/// The HLLC approximate solution at xi (Toro 10.4, eq. 10.39).
-Sample sample_hllc(const IdealGas& gas, const State& left, const State& right, const Star& star,
-                   double xi);
-/// The HLLC flux (Toro 10.38), from the same wave speeds as hllc_star without building a Star.
-Flux flux_hllc(const IdealGas& gas, const State& left, const State& right);
+/// The rest of a solver that gives p* and u* alone (Derived::contact, for a problem without
+/// vacuum): the star densities and waves from the exact wave curves, the solution sampled on
+/// them, and the Godunov flux of that sample at xi = 0 (Toro 9.1 uses the approximate p*, u*
+/// this way).
+template <class Derived>
+struct OnWaveCurves {
+  static Star star(const IdealGas& gas, const State& left, const State& right,
+                   const SoundSpeeds& a) {
+    const Contact c = Derived::contact(gas, left, right, a);
+    Star s = star_on_wave_curves(gas, left, right, c.p, c.u);
+    s.iterations = c.iterations;
+    return s;
+  }
+  static Sample sample(const IdealGas& gas, const State& left, const State& right, const Star& star,
+                       double xi) {
+    return sample_wave_curves(gas, left, right, star, xi);
+  }
+  static Flux flux(const IdealGas& gas, const State& left, const State& right) {
+    const Star star = solve_checked<Derived>(gas, left, right);
+    const Sample w = sample_wave_curves(gas, left, right, star, 0);
+    return physical_flux(gas, w.w, w.left_of_contact);
+  }
+};
 
 }  // namespace hydro::riemann::detail

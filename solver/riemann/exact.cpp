@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "solver/error.hpp"
-#include "solver/riemann/detail.hpp"
+#include "solver/riemann/exact.hpp"
 
 namespace hydro::riemann::detail {
 namespace {
@@ -179,8 +179,14 @@ double two_shock_pressure(const IdealGas& gas, const State& left, const State& r
   return p_start;
 }
 
-Contact exact_contact(const IdealGas& gas, const State& left, const State& right,
-                      const SoundSpeeds& a) {
+}  // namespace hydro::riemann::detail
+
+namespace hydro::riemann {
+
+using namespace detail;
+
+Contact Exact::contact(const IdealGas& gas, const State& left, const State& right,
+                       const SoundSpeeds& a) {
   const double du = right.u - left.u;
   double p = adaptive_pressure(gas, left, right, a);  // Toro (9.5.1), as Toro advises
   for (int i = 1; i <= kMaxIterations; ++i) {
@@ -204,4 +210,4 @@ Contact exact_contact(const IdealGas& gas, const State& left, const State& right
                          ", right " + describe(right));
 }
 
-}  // namespace hydro::riemann::detail
+}  // namespace hydro::riemann

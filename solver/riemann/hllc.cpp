@@ -1,24 +1,14 @@
-// The HLLC approximate Riemann solver, Toro 2009, chapter 10. Wave speeds: Toro's
-// pressure-based estimate (10.59)-(10.61), with p* from Toro's adaptive non-iterative solver
-// (9.5.1): PVRS (9.20) wherever the pressure ratio is below 2 and PVRS is bracketed by the
-// data, TRRS/TSRS otherwise. PVRS alone (10.67) fails on Toro's test 5: it gives p* = 781
-// against the exact 1692, and then S_L = 6.50 > S_R = 6.37 and a negative star density.
-// Where both waves are shocks, p* is refined to the exact root of the two-shock function
-// (Toro 4.5 with both shock branches): TSRS linearises at p0 = PVRS, which for cold gas is
-// far below p*, and on two cold streams colliding at speed 2 (p = 1e-6, gamma 5/3) it gave
-// p* = 0.042 against the exact 1.33, hence S_L = 0.76 > S_R = -0.76 (Noh's wall). With the
-// exact p* the HLLC star state of an isolated shock is exact (its speeds are the shock's).
-// Contact speed S* from Toro (10.37), so that the left and right star pressures (10.36)
-// agree. Problems with vacuum take the exact vacuum solution (no iteration is needed
-// there), as SWIFT's HLLC does.
+// The HLLC solver of hllc.hpp.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "solver/riemann/detail.hpp"
+#include "solver/riemann/hllc.hpp"
 
-namespace hydro::riemann::detail {
+namespace hydro::riemann {
 namespace {
+
+using namespace detail;
 
 /// a_K q_K of Toro (10.60)-(10.61), written without dividing by p_K.
 double speed_factor(const IdealGas& gas, const State& w, double a, double p_star) {
@@ -91,13 +81,13 @@ State star_primitive(const IdealGas& gas, const State& w, double s, double s_sta
 
 }  // namespace
 
-Contact hllc_contact(const IdealGas& gas, const State& left, const State& right,
-                     const SoundSpeeds& a) {
+Contact Hllc::contact(const IdealGas& gas, const State& left, const State& right,
+                      const SoundSpeeds& a) {
   const Waves k = waves(gas, left, right, a);
   return {k.p_star, k.s_star};
 }
 
-Star hllc_star(const IdealGas& gas, const State& left, const State& right, const SoundSpeeds& a) {
+Star Hllc::star(const IdealGas& gas, const State& left, const State& right, const SoundSpeeds& a) {
   const Waves k = waves(gas, left, right, a);
   Star s;
   s.p = k.p_star;
@@ -111,8 +101,8 @@ Star hllc_star(const IdealGas& gas, const State& left, const State& right, const
   return s;
 }
 
-Sample sample_hllc(const IdealGas& gas, const State& left, const State& right, const Star& star,
-                   double xi) {
+Sample Hllc::sample(const IdealGas& gas, const State& left, const State& right, const Star& star,
+                    double xi) {
   if (star.vacuum) return sample_wave_curves(gas, left, right, star, xi);
   if (xi <= star.left_head) return {left, true};
   if (xi <= star.u) return {star_primitive(gas, left, star.left_head, star.u), true};
@@ -120,7 +110,7 @@ Sample sample_hllc(const IdealGas& gas, const State& left, const State& right, c
   return {right, false};
 }
 
-Flux flux_hllc(const IdealGas& gas, const State& left, const State& right) {
+Flux Hllc::flux(const IdealGas& gas, const State& left, const State& right) {
   const SoundSpeeds a = sound_speeds(gas, left, right);
   if (has_vacuum(gas, left, right, a)) {
     const Star star = vacuum_star(gas, left, right);
@@ -134,4 +124,4 @@ Flux flux_hllc(const IdealGas& gas, const State& left, const State& right) {
   return physical_flux(gas, right, false);
 }
 
-}  // namespace hydro::riemann::detail
+}  // namespace hydro::riemann

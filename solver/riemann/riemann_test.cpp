@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -16,12 +17,7 @@ namespace hydro::riemann {
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-constexpr std::array<Solver, 4> kSolvers{Solver::exact, Solver::hllc, Solver::trrs, Solver::tsrs};
 const IdealGas kAir{1.4};
-
-std::string name(Solver s) {
-  return std::string(name_of(solver_names, s));
-}
 
 /// Toro, E. F., "Riemann Solvers and Numerical Methods for Fluid Dynamics", 3rd ed.,
 /// Springer 2009: initial data of Table 4.1 (tests 1-5, gamma = 1.4) and the exact star
@@ -59,8 +55,8 @@ bool finite(const State& w) {
 /// p* = 1691.647 and u* = 8.68977 (checked against the reference in
 /// reference/exact_riemann_test.cpp), not the printed 1691.64 and 8.68975.
 std::pair<State, State> toro_test5_unrounded() {
-  const Star s3 = solve(Solver::exact, kAir, kToro[2].left, kToro[2].right);
-  const Star s4 = solve(Solver::exact, kAir, kToro[3].left, kToro[3].right);
+  const Star s3 = solve<Exact>(kAir, kToro[2].left, kToro[2].right);
+  const Star s4 = solve<Exact>(kAir, kToro[3].left, kToro[3].right);
   return {{s3.rho_right, s3.u, s3.p}, {s4.rho_left, s4.u, s4.p}};
 }
 
@@ -72,7 +68,7 @@ TEST(ExactRiemann, ReproducesToroTable43) {
       EXPECT_NEAR(l.rho, t.left.rho, 0.5e-5);
       EXPECT_NEAR(r.rho, t.right.rho, 0.5e-5);
     }
-    const Star s = solve(Solver::exact, kAir, l, r);
+    const Star s = solve<Exact>(kAir, l, r);
     EXPECT_NEAR(s.p, t.p_star, t.p_digits) << "Toro test " << i + 1;
     EXPECT_NEAR(s.u, t.u_star, t.u_digits) << "Toro test " << i + 1;
     EXPECT_FALSE(s.vacuum);
@@ -90,7 +86,7 @@ TEST(ExactRiemann, ToroTest2IsNearVacuumWithoutPressureFloor) {
     const State l{1.0, -0.5 * du, 0.4}, r{1.0, 0.5 * du, 0.4};
     const double closed =
         0.4 * std::pow(1 - (kAir.gamma - 1) * du / (4 * a), 2 * kAir.gamma / (kAir.gamma - 1));
-    const Star s = solve(Solver::exact, kAir, l, r);
+    const Star s = solve<Exact>(kAir, l, r);
     EXPECT_GT(s.p, 0);
     EXPECT_NEAR(s.p, closed, 1e-10 * closed) << "du = " << du;
     EXPECT_FALSE(s.vacuum);
@@ -98,19 +94,19 @@ TEST(ExactRiemann, ToroTest2IsNearVacuumWithoutPressureFloor) {
   // 0.999 of the critical speed gives p* ~ 4e-22, far below the 1e-6 floor of Toro's
   // reference code: no floor is applied.
   const double du = 0.999 * du_crit;
-  EXPECT_LT(solve(Solver::exact, kAir, {1, -0.5 * du, 0.4}, {1, 0.5 * du, 0.4}).p, 1e-20);
+  EXPECT_LT(solve<Exact>(kAir, {1, -0.5 * du, 0.4}, {1, 0.5 * du, 0.4}).p, 1e-20);
 }
 
 TEST(ExactRiemann, RarefactionFanKeepsItsInvariants) {
   // Inside a left fan: u - a = xi (characteristic), u + 2a/(gamma-1) and p / rho^gamma
   // constant (Toro 4.53-4.56), to round-off.
   const State l{1.0, 0.0, 1.0}, r{0.125, 0.0, 0.1};
-  const Star s = solve(Solver::exact, kAir, l, r);
+  const Star s = solve<Exact>(kAir, l, r);
   ASSERT_EQ(s.left, Wave::rarefaction);
   const double a_l = sound(l);
   for (int i = 1; i < 100; ++i) {
     const double xi = s.left_head + (s.left_tail - s.left_head) * i / 100.0;
-    const State w = sample(Solver::exact, kAir, l, r, s, xi).w;
+    const State w = sample<Exact>(kAir, l, r, s, xi).w;
     const double a = kAir.sound_speed(w.rho, w.p);
     EXPECT_NEAR(w.u - a, xi, 16 * kEps * a_l);
     EXPECT_NEAR(w.u + 2 * a / (kAir.gamma - 1), 2 * a_l / (kAir.gamma - 1), 16 * kEps * a_l);
@@ -123,32 +119,32 @@ TEST(RiemannSolvers, FluxOfEqualStatesIsThePhysicalFlux) {
                                   {1.0, 5.0, 0.2},  {1.0, -5.0, 0.2},  {1e-3, 0.1, 1e-4},
                                   {3.0, 1.0, 100.0}};
   for (const IdealGas gas : {IdealGas{1.4}, IdealGas{5.0 / 3.0}}) {
-    for (Solver solver : kSolvers) {
+    for_each_choice(AllSolvers{}, [&]<class R>() {
       for (const State& w : states) {
-        const Flux f = flux(solver, gas, w, w);
+        const Flux f = flux<R>(gas, w, w);
         const double e = 0.5 * w.rho * w.u * w.u + w.p / (gas.gamma - 1);
         // Each flux passes through O(10) operations, pow among them with exponents up to
         // 2 gamma / (gamma - 1) = 7, which multiplies relative errors by 7: 64 eps of the
         // flux scale bounds the round-off.
         const double scale = w.rho * std::abs(w.u) + w.rho * w.u * w.u + w.p +
                              (e + w.p) * (std::abs(w.u) + gas.sound_speed(w.rho, w.p));
-        EXPECT_NEAR(f.mass, w.rho * w.u, 64 * kEps * scale) << name(solver);
-        EXPECT_NEAR(f.momentum, w.rho * w.u * w.u + w.p, 64 * kEps * scale) << name(solver);
-        EXPECT_NEAR(f.energy, (e + w.p) * w.u, 64 * kEps * scale) << name(solver);
+        EXPECT_NEAR(f.mass, w.rho * w.u, 64 * kEps * scale) << R::name;
+        EXPECT_NEAR(f.momentum, w.rho * w.u * w.u + w.p, 64 * kEps * scale) << R::name;
+        EXPECT_NEAR(f.energy, (e + w.p) * w.u, 64 * kEps * scale) << R::name;
       }
-    }
+    });
   }
 }
 
-template <int Dim>
-void check_multid_consistency(Solver solver) {
+template <class R, int Dim>
+void check_multid_consistency() {
   Primitive<Dim> w;
   w.rho = 0.8;
   w.p = 0.6;
   for (int d = 0; d < Dim; ++d) w.v[d] = 0.4 - 0.3 * d;
   const Vec<Dim> n = Vec<Dim>::Constant(1 / std::sqrt(double(Dim)));
   const State normal{w.rho, w.v.dot(n), w.p};
-  const Conserved<Dim> f = with_transverse<Dim>(flux(solver, kAir, normal, normal), w, w, n);
+  const Conserved<Dim> f = with_transverse<Dim>(flux<R>(kAir, normal, normal), w, w, n);
   const Conserved<Dim> exact = kAir.flux(w, n);
   const double scale = 4.0;  // |F| is below 4 for these data
   EXPECT_NEAR(f.rho, exact.rho, 64 * kEps * scale);
@@ -157,12 +153,12 @@ void check_multid_consistency(Solver solver) {
 }
 
 TEST(RiemannSolvers, MultiDimensionalFluxOfEqualStatesIsThePhysicalFlux) {
-  for (Solver solver : kSolvers) {
-    SCOPED_TRACE(name(solver));
-    check_multid_consistency<1>(solver);
-    check_multid_consistency<2>(solver);
-    check_multid_consistency<3>(solver);
-  }
+  for_each_choice(AllSolvers{}, [&]<class R>() {
+    SCOPED_TRACE(R::name);
+    check_multid_consistency<R, 1>();
+    check_multid_consistency<R, 2>();
+    check_multid_consistency<R, 3>();
+  });
 }
 
 /// The xi of a sample that lies farther than 1e-8 from every wave of both stars: exactly at
@@ -178,26 +174,26 @@ TEST(RiemannSolvers, MirrorSymmetry) {
   for (const ToroTest& t : kToro) problems.emplace_back(t.left, t.right);
   problems.push_back({{1.0, -4.0, 0.4}, {1.0, 4.0, 0.4}});  // vacuum generated
   problems.push_back({{1.0, 0.5, 1.0}, {0.0, 0.0, 0.0}});   // vacuum on the right
-  for (Solver solver : kSolvers) {
+  for_each_choice(AllSolvers{}, [&]<class R>() {
     for (const auto& [l, r] : problems) {
-      const Star s = solve(solver, kAir, l, r);
-      const Star m = solve(solver, kAir, mirror(r), mirror(l));
+      const Star s = solve<R>(kAir, l, r);
+      const Star m = solve<R>(kAir, mirror(r), mirror(l));
       const double c = speed_scale(l, r);
       // The exact iteration stops at a relative change of 1e-12 (then quadratically close
       // to the root); the closed forms are exact up to round-off, far below that.
-      EXPECT_NEAR(m.p, s.p, 1e-12 * (std::abs(s.p) + l.p + r.p)) << name(solver);
-      EXPECT_NEAR(m.u, -s.u, 1e-12 * c) << name(solver);
+      EXPECT_NEAR(m.p, s.p, 1e-12 * (std::abs(s.p) + l.p + r.p)) << R::name;
+      EXPECT_NEAR(m.u, -s.u, 1e-12 * c) << R::name;
       for (int i = 0; i <= 200; ++i) {
         const double xi = -2 * c + 4 * c * i / 200.0;
         if (!away_from_waves(s, xi)) continue;
-        const State a = sample(solver, kAir, l, r, s, xi).w;
-        const State b = sample(solver, kAir, mirror(r), mirror(l), m, -xi).w;
-        EXPECT_NEAR(b.rho, a.rho, 1e-11 * (a.rho + l.rho + r.rho)) << name(solver) << xi;
-        EXPECT_NEAR(b.u, -a.u, 1e-11 * c) << name(solver) << " xi " << xi;
-        EXPECT_NEAR(b.p, a.p, 1e-11 * (std::abs(a.p) + l.p + r.p)) << name(solver) << xi;
+        const State a = sample<R>(kAir, l, r, s, xi).w;
+        const State b = sample<R>(kAir, mirror(r), mirror(l), m, -xi).w;
+        EXPECT_NEAR(b.rho, a.rho, 1e-11 * (a.rho + l.rho + r.rho)) << R::name << xi;
+        EXPECT_NEAR(b.u, -a.u, 1e-11 * c) << R::name << " xi " << xi;
+        EXPECT_NEAR(b.p, a.p, 1e-11 * (std::abs(a.p) + l.p + r.p)) << R::name << xi;
       }
     }
-  }
+  });
 }
 
 TEST(Trrs, IsExactWhenBothWavesAreRarefactions) {
@@ -206,42 +202,42 @@ TEST(Trrs, IsExactWhenBothWavesAreRarefactions) {
       {{1.0, -0.5, 1.0}, {0.5, 0.6, 0.6}},   // asymmetric double rarefaction
       {{2.0, -1.0, 3.0}, {0.3, 1.0, 0.5}}};  // unequal pressures, p* = 0.41 below both
   for (const auto& [l, r] : problems) {
-    const Star e = solve(Solver::exact, kAir, l, r);
+    const Star e = solve<Exact>(kAir, l, r);
     ASSERT_EQ(e.left, Wave::rarefaction);
     ASSERT_EQ(e.right, Wave::rarefaction);
-    const Star t = solve(Solver::trrs, kAir, l, r);
+    const Star t = solve<Trrs>(kAir, l, r);
     EXPECT_NEAR(t.p, e.p, 1e-12 * e.p);
     EXPECT_NEAR(t.u, e.u, 1e-12 * speed_scale(l, r));
     EXPECT_NEAR(t.rho_left, e.rho_left, 1e-12 * e.rho_left);
     EXPECT_NEAR(t.rho_right, e.rho_right, 1e-12 * e.rho_right);
   }
   // And it is not exact when a shock is present (Sod): the test can fail.
-  const Star sod = solve(Solver::trrs, kAir, kToro[0].left, kToro[0].right);
+  const Star sod = solve<Trrs>(kAir, kToro[0].left, kToro[0].right);
   EXPECT_GT(std::abs(sod.p - kToro[0].p_star), 1e-3);
 }
 
 TEST(RiemannSolvers, FiniteAndNonNegativeOn123Problem) {
   const State l = kToro[1].left, r = kToro[1].right;
-  for (Solver solver : kSolvers) {
-    const Star s = solve(solver, kAir, l, r);
-    EXPECT_TRUE(std::isfinite(s.p) && std::isfinite(s.u)) << name(solver);
-    EXPECT_GT(s.rho_left, 0) << name(solver);
-    EXPECT_GT(s.rho_right, 0) << name(solver);
+  for_each_choice(AllSolvers{}, [&]<class R>() {
+    const Star s = solve<R>(kAir, l, r);
+    EXPECT_TRUE(std::isfinite(s.p) && std::isfinite(s.u)) << R::name;
+    EXPECT_GT(s.rho_left, 0) << R::name;
+    EXPECT_GT(s.rho_right, 0) << R::name;
     // HLLC's p* of Toro (10.36) is the pressure of a Rankine-Hugoniot jump across S_L, not
     // a thermodynamic one, and is negative here; its star states (below) stay physical.
-    if (solver != Solver::hllc) {
-      EXPECT_GT(s.p, 0) << name(solver);
+    if constexpr (!std::is_same_v<R, Hllc>) {
+      EXPECT_GT(s.p, 0) << R::name;
     }
     for (int i = 0; i <= 1000; ++i) {
       const double xi = -5 + 10 * i / 1000.0;
-      const State w = sample(solver, kAir, l, r, s, xi).w;
-      ASSERT_TRUE(finite(w)) << name(solver) << " xi " << xi;
-      EXPECT_GE(w.rho, 0) << name(solver) << " xi " << xi;
-      EXPECT_GE(w.p, 0) << name(solver) << " xi " << xi;
+      const State w = sample<R>(kAir, l, r, s, xi).w;
+      ASSERT_TRUE(finite(w)) << R::name << " xi " << xi;
+      EXPECT_GE(w.rho, 0) << R::name << " xi " << xi;
+      EXPECT_GE(w.p, 0) << R::name << " xi " << xi;
     }
-    const Flux f = flux(solver, kAir, l, r);
+    const Flux f = flux<R>(kAir, l, r);
     EXPECT_TRUE(std::isfinite(f.mass) && std::isfinite(f.momentum) && std::isfinite(f.energy));
-  }
+  });
 }
 
 TEST(RiemannSolvers, GeneratedVacuumSamplesZeroDensity) {
@@ -249,52 +245,52 @@ TEST(RiemannSolvers, GeneratedVacuumSamplesZeroDensity) {
   // Toro (4.40) fails; the vacuum lies between the fronts uL + 2aL/(g-1) and uR - 2aR/(g-1).
   const State l{1.0, -4.0, 0.4}, r{1.0, 4.0, 0.4};
   const double front = -4.0 + 2 * sound(l) / (kAir.gamma - 1);
-  for (Solver solver : kSolvers) {
-    const Star s = solve(solver, kAir, l, r);
-    EXPECT_TRUE(s.vacuum) << name(solver);
+  for_each_choice(AllSolvers{}, [&]<class R>() {
+    const Star s = solve<R>(kAir, l, r);
+    EXPECT_TRUE(s.vacuum) << R::name;
     EXPECT_EQ(s.p, 0);
     EXPECT_NEAR(s.left_tail, front, 4 * kEps * 4);
     EXPECT_NEAR(s.right_tail, -front, 4 * kEps * 4);
     for (int i = 0; i <= 1000; ++i) {
       const double xi = -6 + 12 * i / 1000.0;
-      const State w = sample(solver, kAir, l, r, s, xi).w;
-      ASSERT_TRUE(finite(w)) << name(solver) << " xi " << xi;
+      const State w = sample<R>(kAir, l, r, s, xi).w;
+      ASSERT_TRUE(finite(w)) << R::name << " xi " << xi;
       EXPECT_GE(w.rho, 0);
       EXPECT_GE(w.p, 0);
       if (std::abs(xi) < -front) {
-        EXPECT_EQ(w.rho, 0) << name(solver) << " xi " << xi;
-        EXPECT_EQ(w.p, 0) << name(solver) << " xi " << xi;
+        EXPECT_EQ(w.rho, 0) << R::name << " xi " << xi;
+        EXPECT_EQ(w.p, 0) << R::name << " xi " << xi;
       } else {
-        EXPECT_GT(w.rho, 0) << name(solver) << " xi " << xi;
+        EXPECT_GT(w.rho, 0) << R::name << " xi " << xi;
       }
     }
-    const Flux f = flux(solver, kAir, l, r);
+    const Flux f = flux<R>(kAir, l, r);
     EXPECT_EQ(f.mass, 0);
     EXPECT_EQ(f.momentum, 0);
     EXPECT_EQ(f.energy, 0);
-  }
+  });
 }
 
 TEST(RiemannSolvers, VacuumInitialStateOnEitherSide) {
   const State gas{1.0, 0.5, 1.0}, vac{0.0, 0.0, 0.0};
   const double a = sound(gas);
   const double front = gas.u + 2 * a / (kAir.gamma - 1);  // Toro (4.77)
-  for (Solver solver : kSolvers) {
+  for_each_choice(AllSolvers{}, [&]<class R>() {
     // Gas on the left, vacuum on the right.
-    const Star s = solve(solver, kAir, gas, vac);
+    const Star s = solve<R>(kAir, gas, vac);
     EXPECT_TRUE(s.vacuum);
     EXPECT_EQ(s.right, Wave::vacuum);
     EXPECT_NEAR(s.u, front, 4 * kEps * front);
     EXPECT_NEAR(s.left_head, gas.u - a, 4 * kEps * a);
     // The mirrored problem: vacuum on the left.
-    const Star m = solve(solver, kAir, vac, mirror(gas));
+    const Star m = solve<R>(kAir, vac, mirror(gas));
     EXPECT_EQ(m.left, Wave::vacuum);
     EXPECT_NEAR(m.u, -front, 4 * kEps * front);
     for (int i = 0; i <= 1000; ++i) {
       const double xi = -8 + 16 * i / 1000.0;
-      const State w = sample(solver, kAir, gas, vac, s, xi).w;
-      const State v = sample(solver, kAir, vac, mirror(gas), m, -xi).w;
-      ASSERT_TRUE(finite(w) && finite(v)) << name(solver) << " xi " << xi;
+      const State w = sample<R>(kAir, gas, vac, s, xi).w;
+      const State v = sample<R>(kAir, vac, mirror(gas), m, -xi).w;
+      ASSERT_TRUE(finite(w) && finite(v)) << R::name << " xi " << xi;
       if (xi > front) {
         EXPECT_EQ(w.rho, 0);
         EXPECT_EQ(v.rho, 0);
@@ -307,12 +303,12 @@ TEST(RiemannSolvers, VacuumInitialStateOnEitherSide) {
       }
     }
     // Both sides vacuum: nothing moves.
-    const Star both = solve(solver, kAir, vac, vac);
-    EXPECT_EQ(sample(solver, kAir, vac, vac, both, 0.3).w.rho, 0);
-    const Flux f = flux(solver, kAir, gas, vac);
+    const Star both = solve<R>(kAir, vac, vac);
+    EXPECT_EQ(sample<R>(kAir, vac, vac, both, 0.3).w.rho, 0);
+    const Flux f = flux<R>(kAir, gas, vac);
     EXPECT_TRUE(std::isfinite(f.mass) && std::isfinite(f.momentum) && std::isfinite(f.energy));
     EXPECT_GT(f.mass, 0);  // the gas expands to the right through x = 0
-  }
+  });
 }
 
 TEST(Hllc, LeftAndRightStarPressuresAgree) {
@@ -321,7 +317,7 @@ TEST(Hllc, LeftAndRightStarPressuresAgree) {
   for (const ToroTest& t : kToro) {
     const State& l = t.left;
     const State& r = t.right;
-    const Star s = solve(Solver::hllc, kAir, l, r);
+    const Star s = solve<Hllc>(kAir, l, r);
     const double m_l = l.rho * (s.left_head - l.u), m_r = r.rho * (s.right_head - r.u);
     const double p_l = l.p + m_l * (s.u - l.u), p_r = r.p + m_r * (s.u - r.u);
     const double scale = l.p + r.p + std::abs(m_l * (s.u - l.u)) + std::abs(m_r * (s.u - r.u));
@@ -344,8 +340,8 @@ TEST(Hllc, TwoShockProblemsHaveTheExactStarState) {
   const auto [l5, r5] = toro_test5_unrounded();
   for (const auto& [gas, l, r] :
        {std::tuple{kAir, l5, r5}, std::tuple{noh_gas, stream, mirror(stream)}}) {
-    const Star hllc = solve(Solver::hllc, gas, l, r);
-    const Star exact = solve(Solver::exact, gas, l, r);
+    const Star hllc = solve<Hllc>(gas, l, r);
+    const Star exact = solve<Exact>(gas, l, r);
     ASSERT_GT(exact.p, std::max(l.p, r.p));  // two shocks
     EXPECT_NEAR(hllc.p, exact.p, 1e-10 * exact.p);
     EXPECT_NEAR(hllc.u, exact.u, 1e-10 * speed_scale(l, r));
@@ -357,26 +353,26 @@ TEST(Hllc, TwoShockProblemsHaveTheExactStarState) {
 TEST(Hllc, ResolvesAStationaryContactExactly) {
   // HLLC's defining property (Toro 10.4): an isolated contact gives S* = 0 and no mass flux.
   const State l{1.0, 0.0, 0.7}, r{0.1, 0.0, 0.7};
-  const Star s = solve(Solver::hllc, kAir, l, r);
+  const Star s = solve<Hllc>(kAir, l, r);
   EXPECT_NEAR(s.u, 0, 4 * kEps * speed_scale(l, r));
-  const Flux f = flux(Solver::hllc, kAir, l, r);
+  const Flux f = flux<Hllc>(kAir, l, r);
   EXPECT_NEAR(f.mass, 0, 16 * kEps * speed_scale(l, r));
   EXPECT_NEAR(f.momentum, 0.7, 16 * kEps);
-  EXPECT_NEAR(sample(Solver::hllc, kAir, l, r, s, -1e-3).w.rho, 1.0, 16 * kEps);
-  EXPECT_NEAR(sample(Solver::hllc, kAir, l, r, s, 1e-3).w.rho, 0.1, 16 * kEps);
+  EXPECT_NEAR(sample<Hllc>(kAir, l, r, s, -1e-3).w.rho, 1.0, 16 * kEps);
+  EXPECT_NEAR(sample<Hllc>(kAir, l, r, s, 1e-3).w.rho, 0.1, 16 * kEps);
 }
 
 TEST(RiemannSolvers, BadInputIsAnError) {
   const State good{1.0, 0.0, 1.0};
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (Solver solver : kSolvers) {
-    EXPECT_THROW(solve(solver, kAir, {-1.0, 0.0, 1.0}, good), Error);
-    EXPECT_THROW(solve(solver, kAir, good, {1.0, 0.0, -0.1}), Error);
-    EXPECT_THROW(solve(solver, kAir, good, {nan, 0.0, 1.0}), Error);
-    EXPECT_THROW(solve(solver, kAir, {0.0, 0.0, 1.0}, good), Error);
-    EXPECT_THROW(solve(solver, IdealGas{1.0}, good, good), Error);
-    EXPECT_THROW(flux(solver, kAir, good, {1.0, 0.0, -0.1}), Error);
-  }
+  for_each_choice(AllSolvers{}, [&]<class R>() {
+    EXPECT_THROW(solve<R>(kAir, {-1.0, 0.0, 1.0}, good), Error);
+    EXPECT_THROW(solve<R>(kAir, good, {1.0, 0.0, -0.1}), Error);
+    EXPECT_THROW(solve<R>(kAir, good, {nan, 0.0, 1.0}), Error);
+    EXPECT_THROW(solve<R>(kAir, {0.0, 0.0, 1.0}, good), Error);
+    EXPECT_THROW(solve<R>(IdealGas{1.0}, good, good), Error);
+    EXPECT_THROW(flux<R>(kAir, good, {1.0, 0.0, -0.1}), Error);
+  });
 }
 
 // contact() is solve() without the densities and wave speeds: the same arithmetic for p and
@@ -390,26 +386,29 @@ TEST(RiemannSolvers, ContactIsThePressureAndVelocityOfSolve) {
   problems.emplace_back(State{1.0, -5.0, 0.4}, State{1.0, 5.0, 0.4});  // generated vacuum
   problems.emplace_back(State{1.0, 0.0, 1.0}, State{});                // vacuum on the right
   problems.emplace_back(State{}, State{0.125, 0.0, 0.1});              // vacuum on the left
-  for (Solver solver : kSolvers)
+  for_each_choice(AllSolvers{}, [&]<class R>() {
     for (const auto& [l, r] : problems) {
-      const Star star = solve(solver, kAir, l, r);
-      const Contact c = contact(solver, kAir, l, r);
-      EXPECT_EQ(c.p, star.p) << name(solver);
-      EXPECT_EQ(c.u, star.u) << name(solver);
-      EXPECT_EQ(c.iterations, star.iterations) << name(solver);
+      const Star star = solve<R>(kAir, l, r);
+      const Contact c = contact<R>(kAir, l, r);
+      EXPECT_EQ(c.p, star.p) << R::name;
+      EXPECT_EQ(c.u, star.u) << R::name;
+      EXPECT_EQ(c.iterations, star.iterations) << R::name;
     }
+  });
   const State good{1.0, 0.0, 1.0};
-  for (Solver solver : kSolvers) {
-    EXPECT_THROW(contact(solver, kAir, {-1.0, 0.0, 1.0}, good), Error);
-    EXPECT_THROW(contact(solver, kAir, good, {0.0, 0.0, 1.0}), Error);
-    EXPECT_THROW(contact(solver, IdealGas{1.0}, good, good), Error);
-  }
+  for_each_choice(AllSolvers{}, [&]<class R>() {
+    EXPECT_THROW(contact<R>(kAir, {-1.0, 0.0, 1.0}, good), Error);
+    EXPECT_THROW(contact<R>(kAir, good, {0.0, 0.0, 1.0}), Error);
+    EXPECT_THROW(contact<R>(IdealGas{1.0}, good, good), Error);
+  });
 }
 
 TEST(RiemannSolvers, NamesDispatch) {
-  for (Solver s : kSolvers) EXPECT_EQ(parse_name(solver_names, name(s), "riemann solver"), s);
+  for_each_choice(AllSolvers{}, []<class R>() {
+    EXPECT_EQ(with_solver(R::name, []<class S>() { return S::name; }), R::name);
+  });
   try {
-    parse_name(solver_names, "roe", "riemann solver");
+    with_solver("roe", []<class R>() {});
     FAIL() << "no error for an unknown solver";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("exact, hllc, trrs, tsrs"), std::string::npos);

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "solver/gas/ideal_gas.hpp"
-#include "solver/run.hpp"
+#include "solver/scene.hpp"
 
 namespace hydro::sources {
 

@@ -15,11 +15,11 @@
 #include "solver/first_error.hpp"
 #include "solver/ic/ic.hpp"
 #include "solver/kernels/kernels.hpp"
+#include "solver/loop.hpp"
 #include "solver/particles/driver.hpp"
 #include "solver/particles/ghosts.hpp"
 #include "solver/particles/simulation.hpp"
 #include "solver/particles/smoothing_length.hpp"
-#include "solver/run.hpp"
 #include "solver/sources/sources.hpp"
 #include "solver/sph/scheme.hpp"
 

@@ -1,7 +1,7 @@
 #pragma once
 // Density-entropy SPH (Springel & Hernquist 2002) with signal-velocity artificial viscosity:
 // the `sph` method of the harness. The scheme is scheme.hpp, the time loop simulation.hpp.
-#include "solver/run.hpp"
+#include "solver/run_config.hpp"
 
 namespace hydro::sph {
 

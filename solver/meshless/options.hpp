@@ -1,0 +1,34 @@
+#pragma once
+// The parameters of the meshless schemes mfv and mfm (case keys meshless.*).
+#include "solver/names.hpp"
+
+namespace hydro {
+
+/// How the meshless face areas are closed. Hopkins 2015's eq. 18 areas sum to zero around a
+/// particle only on centrally symmetric neighbourhoods (lattices); `laplacian` adds to each
+/// A_ij the antisymmetric w_ij (lambda_i - lambda_j) with the lambda_i that make every
+/// sum_j A_ij zero (solver/meshless/face_closure.hpp), so that a uniform state stays uniform
+/// on any arrangement.
+enum class FaceClosure { none, laplacian };
+inline constexpr NameTable<FaceClosure, 2> face_closure_names{
+    {{"none", FaceClosure::none}, {"laplacian", FaceClosure::laplacian}}};
+
+/// Parameters of the meshless schemes mfv and mfm (case keys `meshless.*`; Hopkins 2015).
+/// The slope limiter of MethodChoice::limiter acts on each face first; Hopkins' pairwise
+/// limiter (his appendix B, psi_1 = 1/2, psi_2 = 1/4) then bounds the face values by the pair.
+struct MeshlessOptions {
+  bool pairwise_limiter = true;
+  /// Condition number of the gradient matrix E_i above which particle i falls back to the
+  /// SPH-style gradient and face area (GIZMO's CONDITION_NUMBER_DANGER is 1e3).
+  double condition_limit = 1e3;
+  /// Above this condition number (or without a neighbour in some direction) E_i is
+  /// degenerate: the run ends unstable.
+  double degenerate_limit = 1e10;
+  FaceClosure face_closure = FaceClosure::none;
+  /// Dual energy (Bryan et al. 1995's eta): where the thermal energy E - m v^2 / 2 is below
+  /// this fraction of E, the pressure comes from the entropy P / rho^gamma carried with the
+  /// mass instead. 0: off (the pressure always from E).
+  double dual_energy = 0;
+};
+
+}  // namespace hydro
