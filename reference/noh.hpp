@@ -4,7 +4,10 @@
 // `centre`. A shock leaves the centre at speed D = u0 (gamma - 1) / 2; behind it the gas is at
 // rest with rho = rho0 ((gamma+1)/(gamma-1))^j and p = (gamma - 1) rho e, e = u0^2 / 2; ahead
 // of it the converging flow piles up, rho = rho0 (1 + u0 t / r)^(j-1), v = -u0 r_hat, p = 0.
+#include <variant>
+
 #include "reference/reference.hpp"
+#include "solver/ic/scenes/noh.hpp"
 
 namespace hydro::reference {
 
@@ -14,10 +17,27 @@ struct NohParams {
   double rho0 = 1;  ///< initial density
   double u0 = 1;    ///< inflow speed (> 0), towards the centre
   Point centre{0, 0, 0};
+
+  /// Case keys reference.*: dimension and gamma the scene's; the rest default to a noh
+  /// initial condition's.
+  template <class K>
+  void keys(K& k) {
+    const auto& s = k.scene();
+    k.set_default(dimension, s.dimension);
+    k.set_default(gamma, s.gamma);
+    const NohIC* ic = std::get_if<NohIC>(&s.initial);
+    if (ic) k.set_default(rho0, ic->rho0), k.set_default(u0, ic->u0);
+    if (ic) k.set_default(centre, ic->centre);
+    k.real(rho0, {"rho0", "inflow density", range::positive(), !ic, "<initial.rho0>"});
+    k.real(u0, {"u0", "inflow speed", range::positive(), !ic, "<initial.u0>"});
+    k.point(centre, {"centre", "implosion centre", {}, !ic, "<initial.centre>"});
+  }
 };
 
 class Noh final : public Reference {
  public:
+  static constexpr std::string_view name = "noh";
+  using Params = NohParams;
   /// Throws Error for a dimension outside 1..3, gamma <= 1, rho0 or u0 <= 0, or a non-finite
   /// centre.
   explicit Noh(const NohParams& params);

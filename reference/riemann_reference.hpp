@@ -3,15 +3,49 @@
 // discontinuity normal to `axis` at x0, sampled along that axis anywhere in 1D, 2D or 3D.
 // The velocity components along the other axes are advected passively: they take the value
 // of the side of the contact the point lies on (Toro 2009, section 4.8).
+#include <variant>
 #include <vector>
 
 #include "reference/exact_riemann.hpp"
 #include "reference/reference.hpp"
+#include "solver/ic/scenes/riemann.hpp"
+#include "solver/scene.hpp"
 
 namespace hydro::reference {
 
+/// The exact Riemann problem: `left` for x[axis] < x0 at t = 0, `right` beyond (Sod's
+/// problem by default).
+struct ExactRiemannParams {
+  double gamma = 1.4;
+  int axis = 0;
+  double x0 = 0.5;
+  FlowState left{1.0, {0, 0, 0}, 1.0};
+  FlowState right{0.125, {0, 0, 0}, 0.1};
+
+  /// No keys of its own: the scene's gamma and its riemann initial condition (a plane along x).
+  template <class K>
+  void keys(K& k) {
+    const auto& s = k.scene();
+    const RiemannIC* ic = std::get_if<RiemannIC>(&s.initial);
+    k.check(ic && !ic->circular, "type",
+            "exact-riemann needs initial.type = riemann with a plane discontinuity");
+    if (!ic) return;
+    k.check(ic->axis == 0, "type", "exact-riemann compares along x: needs initial.axis = 0");
+    k.set_default(gamma, s.gamma);
+    k.set_default(axis, ic->axis);
+    k.set_default(x0, ic->x0);
+    k.set_default(left, FlowState{ic->left.rho, ic->left.v, ic->left.p});
+    k.set_default(right, FlowState{ic->right.rho, ic->right.v, ic->right.p});
+  }
+};
+
 class RiemannReference final : public Reference {
  public:
+  static constexpr std::string_view name = "exact-riemann";
+  using Params = ExactRiemannParams;
+
+  explicit RiemannReference(const Params& p)
+      : RiemannReference(p.gamma, p.left, p.right, p.x0, p.axis) {}
   /// `left` for x[axis] < x0, `right` beyond; axis in 0..2. Throws Error as ExactRiemann does,
   /// and for a bad axis.
   RiemannReference(double gamma, const FlowState& left, const FlowState& right, double x0,

@@ -10,7 +10,10 @@
 // Energy convention (Kamm & Timmes): E is the blast energy per unit area on ONE side of the
 // plane x = centre in 1D (a symmetric planar blast holds 2E), per unit length of the axis in
 // 2D, and the total in 3D.
+#include <variant>
+
 #include "reference/reference.hpp"
+#include "solver/ic/scenes/sedov.hpp"
 
 namespace hydro::reference {
 
@@ -20,6 +23,21 @@ struct SedovParams {
   double energy = 1;      ///< E (see the convention above)
   double rho0 = 1;        ///< background density
   Point centre{0, 0, 0};  ///< the explosion's point (line in 2D, plane in 1D)
+
+  /// Case keys reference.*: dimension and gamma the scene's; the rest default to a sedov
+  /// initial condition's.
+  template <class K>
+  void keys(K& k) {
+    const auto& s = k.scene();
+    k.set_default(dimension, s.dimension);
+    k.set_default(gamma, s.gamma);
+    const SedovIC* ic = std::get_if<SedovIC>(&s.initial);
+    if (ic) k.set_default(energy, ic->energy), k.set_default(rho0, ic->rho0);
+    if (ic) k.set_default(centre, ic->centre);
+    k.real(energy, {"energy", "E", range::positive(), !ic, "<initial.energy>"});
+    k.real(rho0, {"rho0", "background density", range::positive(), !ic, "<initial.rho0>"});
+    k.point(centre, {"centre", "blast centre", {}, !ic, "<initial.centre>"});
+  }
 };
 
 /// The similarity functions at lambda = r / r_s (Kamm 2000 eqs. 38-41): V, and f, g, h with
@@ -30,6 +48,8 @@ struct SedovSimilarity {
 
 class Sedov final : public Reference {
  public:
+  static constexpr std::string_view name = "sedov";
+  using Params = SedovParams;
   /// Throws Error for a bad dimension, gamma <= 1, spherical gamma > 7, energy or rho0 <= 0, a
   /// non-finite centre, or (NumericalFailure) a quadrature that does not converge.
   explicit Sedov(const SedovParams& params);

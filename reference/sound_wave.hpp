@@ -8,7 +8,10 @@
 // The full equations differ by terms of relative size 2|A| (the quadratic terms rho' v',
 // v v_x, ...), and a travelling wave steepens into a shock at t = 2 / ((gamma + 1) k c |A|).
 // |A| <= 1e-2 keeps the neglected terms below 2% of the linear ones; larger is an Error.
+#include <variant>
+
 #include "reference/reference.hpp"
+#include "solver/ic/scenes/sound_wave.hpp"
 
 namespace hydro::reference {
 
@@ -20,10 +23,31 @@ struct SoundWaveParams {
   double amplitude = 1e-4;  ///< A, relative density amplitude, |A| <= 1e-2
   double wavelength = 1;    ///< L
   bool standing = false;    ///< false: travelling towards +axis
+
+  /// Case keys reference.*: gamma the scene's; the rest default to a sound-wave initial
+  /// condition's.
+  template <class K>
+  void keys(K& k) {
+    const auto& s = k.scene();
+    k.set_default(gamma, s.gamma);
+    const SoundWaveIC* ic = std::get_if<SoundWaveIC>(&s.initial);
+    if (ic) k.set_default(axis, ic->axis), k.set_default(rho0, ic->rho0);
+    if (ic) k.set_default(p0, ic->p0), k.set_default(amplitude, ic->amplitude);
+    if (ic) k.set_default(wavelength, ic->wavelength), k.set_default(standing, ic->standing);
+    k.integer(axis, {"axis", "direction", range::in(0, s.dimension - 1), !ic, "<initial.axis>"});
+    k.real(rho0, {"rho0", "background density", range::positive(), !ic, "<initial.rho0>"});
+    k.real(p0, {"p0", "background pressure", range::positive(), !ic, "<initial.p0>"});
+    k.real(amplitude, {"amplitude", "A", range::in(-1e-2, 1e-2), !ic, "<initial.amplitude>"});
+    k.real(wavelength,
+           {"wavelength", "wavelength", range::positive(), !ic, "<initial.wavelength>"});
+    k.boolean(standing, {"standing", "standing wave", {}, !ic, "<initial.standing>"});
+  }
 };
 
 class SoundWave final : public Reference {
  public:
+  static constexpr std::string_view name = "sound-wave";
+  using Params = SoundWaveParams;
   static constexpr double kMaxAmplitude = 1e-2;
 
   /// Throws Error for a bad axis, gamma <= 1, rho0, p0 or wavelength <= 0, or |A| > 1e-2.

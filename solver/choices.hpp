@@ -26,13 +26,13 @@ constexpr std::array<std::string_view, sizeof...(Ts)> names_of(TypeList<Ts...>) 
   return {Ts::name...};
 }
 
-/// Names comma separated, for messages and --help.
-template <std::size_t N>
-std::string joined(const std::array<std::string_view, N>& names) {
+/// Names comma separated, for messages and --help (any range of string-like names).
+template <class Names>
+std::string joined(const Names& names) {
   std::string out;
-  for (std::string_view n : names) {
+  for (const auto& n : names) {
     if (!out.empty()) out += ", ";
-    out += n;
+    out += std::string_view(n);
   }
   return out;
 }

@@ -1,45 +1,26 @@
 #pragma once
 // One sweep point: the method and its parameters, and the safety limits of a run.
+#include <any>
 #include <string>
-#include "solver/meshless/options.hpp"
-#include "solver/names.hpp"
-#include "solver/sph/options.hpp"
+
+#include "solver/keys.hpp"
 
 namespace hydro {
 
-enum class Method {
-  sph,
-  mfv,
-  mfm,
-  grid_godunov,
-  grid_waf,
-  grid_muscl,
-  advection_pwconst,
-  advection_pwlin,
-  advection_waf
-};
-inline constexpr NameTable<Method, 9> method_names{
-    {{"sph", Method::sph},
-     {"mfv", Method::mfv},
-     {"mfm", Method::mfm},
-     {"grid-godunov", Method::grid_godunov},
-     {"grid-waf", Method::grid_waf},
-     {"grid-muscl", Method::grid_muscl},
-     {"advection-pwconst", Method::advection_pwconst},
-     {"advection-pwlin", Method::advection_pwlin},
-     {"advection-waf", Method::advection_waf}}};
-
-/// One sweep point: the method and its parameters.
+/// One sweep point: the method and its parameters. The names are those of the lists: the
+/// methods of families.hpp, riemann/riemann.hpp's AllSolvers, reconstruction/limiters.hpp's
+/// AllLimiters, kernels/kernels.hpp's AllKernels.
 struct MethodChoice {
-  Method method = Method::grid_muscl;
+  std::string method = "grid-muscl";
   std::string riemann = "hllc";     ///< riemann/riemann.hpp AllSolvers
   std::string limiter = "vanleer";  ///< reconstruction/limiters.hpp AllLimiters
   std::string kernel = "cubic-spline";
   double eta = 1.2348;
   int resolution = 100;  ///< cells or particles along the first axis
   double cfl = 0.8;
-  SphOptions sph;            ///< used by Method::sph only
-  MeshlessOptions meshless;  ///< used by Method::mfv and Method::mfm only
+  /// The options of the method's family (its Family::Options; family.hpp family_options):
+  /// empty for the defaults.
+  std::any options;
 };
 
 /// Safety limits of one run, so that no run hangs.
@@ -47,6 +28,16 @@ struct RunLimits {
   long max_steps = 10'000'000;
   double wall_seconds = 600;
   double min_dt_fraction = 1e-8;  ///< dt below this fraction of the first dt is a collapse
+
+  template <class K>
+  void keys(K& k) {
+    k.real(wall_seconds,
+           {"wall_seconds", "per run: wall time after which it fails", range::positive()});
+    k.integer(max_steps, {"max_steps", "per run: steps after which it fails", range::at_least(1)});
+    k.real(min_dt_fraction,
+           {"min_dt_fraction", "per run: dt below this times the first dt = collapse",
+            range::in_open(0, 1)});
+  }
 };
 
 }  // namespace hydro

@@ -1,6 +1,7 @@
 // Case validation: every broken file of testdata/ gives exactly the one-line message its first
 // line announces (FILE:LINE: key 'a.b': what), and --set is validated like the file.
 #include "verification/case_file.hpp"
+#include "solver/families.hpp"
 #include "verification/sweep.hpp"
 
 #include <gtest/gtest.h>
@@ -32,10 +33,10 @@ TEST(CaseFile, ValidCaseResolvesDefaults) {
   const auto& ic = std::get<RiemannIC>(c.scene.initial);
   EXPECT_DOUBLE_EQ(ic.x0, 0.5);  // default
   EXPECT_DOUBLE_EQ(ic.right.rho, 0.125);
-  EXPECT_EQ(c.fields, (std::vector<Field>{Field::rho, Field::u, Field::p}));
+  EXPECT_EQ(c.compare.fields, (std::vector<Field>{Field::rho, Field::u, Field::p}));
   EXPECT_EQ(c.sweep.riemann, (std::vector<std::string>{"hllc"}));
   EXPECT_EQ(c.sweep.cfl, (std::vector<double>{0.8}));
-  EXPECT_DOUBLE_EQ(c.region[1], 1.0);
+  EXPECT_DOUBLE_EQ(c.compare.region[1], 1.0);
   // --show lists every resolved key, defaults included, and the key table.
   const std::string shown = show_case(c);
   EXPECT_NE(shown.find("initial.x0 = 0.5\n"), std::string::npos);
@@ -48,12 +49,12 @@ TEST(CaseFile, MethodTablesGiveOneMethodItsOwnAxes) {
       load_case(testdata / "valid.toml",
                 {"sweep.method=[\"grid-godunov\", \"sph\"]", "sweep.sph.resolution=[8, 12]",
                  "sweep.sph.kernel=[\"wendland-c4\"]", "quick.sph.resolution=[4]"});
-  ASSERT_EQ(c.sweep_of.count(Method::sph), 1u);
-  EXPECT_EQ(c.sweep_of.at(Method::sph).resolution, (std::vector<int>{8, 12}));
-  EXPECT_EQ(c.sweep_of.at(Method::sph).kernel, (std::vector<std::string>{"wendland-c4"}));
-  EXPECT_TRUE(c.sweep_of.at(Method::sph).cfl.empty());  // not given: the general axis
-  EXPECT_EQ(c.quick_of.at(Method::sph).resolution, (std::vector<int>{4}));
-  EXPECT_EQ(c.sweep_of.count(Method::grid_godunov), 0u);
+  ASSERT_EQ(c.sweep_of.count("sph"), 1u);
+  EXPECT_EQ(c.sweep_of.at("sph").resolution, (std::vector<int>{8, 12}));
+  EXPECT_EQ(c.sweep_of.at("sph").kernel, (std::vector<std::string>{"wendland-c4"}));
+  EXPECT_TRUE(c.sweep_of.at("sph").cfl.empty());  // not given: the general axis
+  EXPECT_EQ(c.quick_of.at("sph").resolution, (std::vector<int>{4}));
+  EXPECT_EQ(c.sweep_of.count("grid-godunov"), 0u);
   const std::string shown = show_case(c);
   EXPECT_NE(shown.find("sweep.sph.resolution = [8, 12]\n"), std::string::npos);
   EXPECT_NE(shown.find("quick.sph.resolution = [4]\n"), std::string::npos);
@@ -84,7 +85,7 @@ TEST(CaseFile, SetOverridesAndIsValidated) {
   const auto file = testdata / "valid.toml";
   const Case c = load_case(file, {"initial.left.rho=2", "sweep.method=grid-waf", "sweep.cfl=0.5"});
   EXPECT_DOUBLE_EQ(std::get<RiemannIC>(c.scene.initial).left.rho, 2.0);
-  EXPECT_EQ(c.sweep.method, (std::vector<Method>{Method::grid_waf}));  // bare word = string
+  EXPECT_EQ(c.sweep.method, (std::vector<std::string>{"grid-waf"}));  // bare word = string
   EXPECT_EQ(c.sweep.cfl, (std::vector<double>{0.5}));
   EXPECT_EQ(message_of(file, {"initial.left.rho=-2"}),
             "--set: key 'initial.left.rho': value -2 out of range (must be > 0.0)");
@@ -109,8 +110,8 @@ TEST(CaseFile, FactoryReferenceTakesTheSceneAndTheInitialConditionsParameters) {
   EXPECT_DOUBLE_EQ(p.gamma, 1.4);
   EXPECT_DOUBLE_EQ(p.energy, 0.5);  // from initial.energy
   EXPECT_DOUBLE_EQ(p.rho0, 2.0);    // given
-  EXPECT_DOUBLE_EQ(c.exclude_jump_width, 0.05);
-  EXPECT_EQ(c.centre, (std::array<double, 3>{0, 0, 0}));  // the reference's centre
+  EXPECT_DOUBLE_EQ(c.compare.exclude_jump_width, 0.05);
+  EXPECT_EQ(c.compare.centre, (std::array<double, 3>{0, 0, 0}));  // the reference's centre
   // exact-riemann keeps taking its states from the initial condition.
   const Case sod = load_case(testdata / "valid.toml");
   const auto& r = std::get<reference::ExactRiemannParams>(*sod.reference_params);
@@ -141,7 +142,7 @@ TEST(CaseFile, ArrangementAndSeedAreValidatedAndShown) {
             std::string::npos)
       << walled;
   EXPECT_TRUE(message_of(file, {"initial.arrangement=random", "initial.seed=-1"})
-                  .starts_with("--set: key 'initial.seed': value -1 out of range (must be [0.0, "))
+                  .starts_with("--set: key 'initial.seed': value -1 out of range (must be >= 0.0)"))
       << message_of(file, {"initial.arrangement=random", "initial.seed=-1"});
   EXPECT_EQ(message_of(file, {"initial.arrangement=random", "initial.seed=1.5"}),
             "--set: key 'initial.seed': expected an integer, got floating");
@@ -157,6 +158,13 @@ TEST(CaseFile, ArrangementAndSeedAreValidatedAndShown) {
 
 /// A 1D uniform-gas case file in the build tree, named `name`, ending with `tail` (its sweep
 /// and option tables).
+MeshlessOptions meshless_of(const Case& c) {
+  return std::any_cast<MeshlessOptions>(c.options.at("meshless"));
+}
+SphOptions sph_of(const Case& c) {
+  return std::any_cast<SphOptions>(c.options.at("sph"));
+}
+
 std::filesystem::path uniform_case(const std::string& name, const std::string& tail) {
   const auto file = std::filesystem::path(HYDRO_BINARY_DIR) / name;
   std::ofstream(file) << "dimension = 1\nt_end = 0.1\n"
@@ -170,12 +178,13 @@ TEST(CaseFile, MeshlessTableReachesEverySweepPointAndIsValidated) {
                                  "[sweep]\nresolution = [16]\nmethod = [\"mfm\", \"mfv\"]\n"
                                  "[meshless]\npairwise_limiter = false\n");
   const Case c = load_case(file);
-  EXPECT_FALSE(c.meshless.pairwise_limiter);
-  EXPECT_DOUBLE_EQ(c.meshless.condition_limit, 1e3);  // default
+  EXPECT_FALSE(meshless_of(c).pairwise_limiter);
+  EXPECT_DOUBLE_EQ(meshless_of(c).condition_limit, 1e3);  // default
   EXPECT_NE(show_case(c).find("meshless.pairwise_limiter = false\n"), std::string::npos);
   const auto points = expand(c);
   ASSERT_EQ(points.size(), 2u);
-  for (const auto& p : points) EXPECT_FALSE(p.choice.meshless.pairwise_limiter);
+  for (const auto& p : points)
+    EXPECT_FALSE(family_options<MeshlessOptions>(p.choice).pairwise_limiter);
   // The option is part of what a run computes, so of its id.
   EXPECT_NE(points[0].id, expand(load_case(file, {"meshless.pairwise_limiter=true"}))[0].id);
   EXPECT_EQ(message_of(file, {"meshless.pairwise_limiter=1"}),
@@ -183,20 +192,21 @@ TEST(CaseFile, MeshlessTableReachesEverySweepPointAndIsValidated) {
   EXPECT_EQ(message_of(file, {"meshless.degenerate_limit=10"}),
             "--set: key 'meshless.degenerate_limit': must be >= meshless.condition_limit");
   // face_closure: off by default, a name, shown, settable, part of the run id.
-  EXPECT_EQ(c.meshless.face_closure, FaceClosure::none);
+  EXPECT_EQ(meshless_of(c).face_closure, FaceClosure::none);
   EXPECT_NE(show_case(c).find("meshless.face_closure = \"none\"\n"), std::string::npos);
   const Case closed = load_case(file, {"meshless.face_closure=\"laplacian\""});
-  EXPECT_EQ(closed.meshless.face_closure, FaceClosure::laplacian);
-  EXPECT_EQ(expand(closed)[0].choice.meshless.face_closure, FaceClosure::laplacian);
+  EXPECT_EQ(meshless_of(closed).face_closure, FaceClosure::laplacian);
+  EXPECT_EQ(family_options<MeshlessOptions>(expand(closed)[0].choice).face_closure,
+            FaceClosure::laplacian);
   EXPECT_NE(points[0].id, expand(closed)[0].id);
   EXPECT_EQ(message_of(file, {"meshless.face_closure=exact"}),
             "--set: key 'meshless.face_closure': unknown face closure 'exact' (known: none, "
             "laplacian)");
   // dual_energy: off (0) by default, a fraction in [0, 1), shown, settable, part of the run id.
-  EXPECT_EQ(c.meshless.dual_energy, 0.0);
+  EXPECT_EQ(meshless_of(c).dual_energy, 0.0);
   EXPECT_NE(show_case(c).find("meshless.dual_energy = 0.0\n"), std::string::npos);
   const Case dual = load_case(file, {"meshless.dual_energy=1e-3"});
-  EXPECT_DOUBLE_EQ(expand(dual)[0].choice.meshless.dual_energy, 1e-3);
+  EXPECT_DOUBLE_EQ(family_options<MeshlessOptions>(expand(dual)[0].choice).dual_energy, 1e-3);
   EXPECT_NE(points[0].id, expand(dual)[0].id);
   EXPECT_EQ(message_of(file, {"meshless.dual_energy=1.0"}),
             "--set: key 'meshless.dual_energy': value 1.0 out of range (must be [0.0, 1.0))");
@@ -207,14 +217,14 @@ TEST(CaseFile, SphTableReachesEverySweepPointAndIsValidated) {
                                  "[sweep]\nresolution = [16, 32]\nmethod = [\"sph\"]\n"
                                  "[sph]\nalpha = 0.5\nalpha_switch = \"morris-monaghan\"\n");
   const Case c = load_case(file);
-  EXPECT_DOUBLE_EQ(c.sph.alpha, 0.5);
-  EXPECT_DOUBLE_EQ(c.sph.beta, 2.0);  // default
+  EXPECT_DOUBLE_EQ(sph_of(c).alpha, 0.5);
+  EXPECT_DOUBLE_EQ(sph_of(c).beta, 2.0);  // default
   EXPECT_NE(show_case(c).find("sph.alpha = 0.5\n"), std::string::npos);
   const auto points = expand(c);
   ASSERT_EQ(points.size(), 2u);
   for (const auto& p : points) {
-    EXPECT_DOUBLE_EQ(p.choice.sph.alpha, 0.5);
-    EXPECT_EQ(p.choice.sph.alpha_switch, ViscositySwitch::morris_monaghan);
+    EXPECT_DOUBLE_EQ(family_options<SphOptions>(p.choice).alpha, 0.5);
+    EXPECT_EQ(family_options<SphOptions>(p.choice).alpha_switch, ViscositySwitch::morris_monaghan);
   }
   EXPECT_NE(points[0].id, expand(load_case(file, {"sph.beta=1.0"}))[0].id);
   EXPECT_EQ(

@@ -19,28 +19,29 @@ namespace {
 /// max(|u*|, a_L, a_R), since u* may vanish) and of the sampled profile (per field, the L1
 /// of the error over the L1 of the reference; u again over the sound-speed scale).
 void riemann_solvers(const Case& c, CheckResults& out) {
-  const IdealGas gas{c.scene.gamma};
+  const RiemannSolversSpec& spec = c.checks.riemann;
+  const IdealGas gas{spec.gamma};
   std::ostringstream t;
   t << std::left << std::setw(8) << "solver" << std::setw(24) << "problem" << std::setw(14) << "p*"
     << std::setw(12) << "rel p*" << std::setw(12) << "rel u*"
     << "rel profile\n";
-  for (auto solver : c.solvers)
-    for (const auto& pr : c.problems) {
-      const reference::ExactRiemann exact(c.scene.gamma, pr.left, pr.right, pr.x0);
-      const double scale =
-          std::max({std::abs(exact.u_star()), gas.sound_speed(pr.left.rho, pr.left.p),
-                    gas.sound_speed(pr.right.rho, pr.right.p)});
+  for (const std::string& solver : spec.solvers)
+    for (const auto& pr : spec.problems) {
+      const riemann::State left = pr.left_1d(), right = pr.right_1d();
+      const reference::ExactRiemann exact(spec.gamma, left, right, pr.x0);
+      const double scale = std::max({std::abs(exact.u_star()), gas.sound_speed(left.rho, left.p),
+                                     gas.sound_speed(right.rho, right.p)});
       struct Solution {
         riemann::Star star;
         std::vector<riemann::State> profile;  ///< at the sample points
       };
       const Solution solution = riemann::with_solver(solver, [&]<class R>() {
         Solution sol;
-        sol.star = riemann::solve<R>(gas, pr.left, pr.right);
-        for (int i = 0; i < c.points; ++i) {
-          const double x = (i + 0.5) / c.points;
+        sol.star = riemann::solve<R>(gas, left, right);
+        for (int i = 0; i < spec.points; ++i) {
+          const double x = (i + 0.5) / spec.points;
           sol.profile.push_back(
-              riemann::sample<R>(gas, pr.left, pr.right, sol.star, (x - pr.x0) / pr.t).w);
+              riemann::sample<R>(gas, left, right, sol.star, (x - pr.x0) / pr.t).w);
         }
         return sol;
       });
@@ -48,8 +49,8 @@ void riemann_solvers(const Case& c, CheckResults& out) {
       const double ep = std::abs(star.p - exact.p_star()) / exact.p_star();
       const double eu = std::abs(star.u - exact.u_star()) / scale;
       double e[3] = {0, 0, 0}, ref[3] = {0, 0, 0};
-      for (int i = 0; i < c.points; ++i) {
-        const double x = (i + 0.5) / c.points;
+      for (int i = 0; i < spec.points; ++i) {
+        const double x = (i + 0.5) / spec.points;
         const riemann::State w = exact.at(x, pr.t);
         const riemann::State& s = solution.profile[static_cast<std::size_t>(i)];
         e[0] += std::abs(s.rho - w.rho);
@@ -74,9 +75,9 @@ void riemann_solvers(const Case& c, CheckResults& out) {
       t << std::left << std::setw(8) << sname << std::setw(24) << pr.name << std::setw(14)
         << std::setprecision(6) << star.p << std::setw(12) << std::setprecision(2) << ep
         << std::setw(12) << eu << profile << '\n';
-      for (const auto& b : c.expect.star) {
-        if (b.select.riemann && *b.select.riemann != solver) continue;
-        if (b.select.problem && *b.select.problem != pr.name) continue;
+      for (const auto& b : spec.expect.star) {
+        if (b.riemann && *b.riemann != solver) continue;
+        if (b.problem && *b.problem != pr.name) continue;
         const std::string what = sname + " on " + pr.name;
         out.verdicts.push_back({what + ": relative star-state error <= bound", std::max(ep, eu),
                                 b.max_star, std::max(ep, eu) <= b.max_star});
@@ -89,7 +90,7 @@ void riemann_solvers(const Case& c, CheckResults& out) {
 }
 
 void kernel_checks(const Case& c, CheckResults& out) {
-  const KernelBounds& b = c.expect.kernels;
+  const KernelChecksSpec& b = c.checks.kernels.expect;
   const double deriv = b.derivative_error.value_or(kernels::derivative_tolerance());
   std::ostringstream t;
   t << std::left << std::setw(16) << "kernel" << std::setw(5) << "dim" << std::setw(14) << "C"
@@ -120,9 +121,10 @@ void kernel_checks(const Case& c, CheckResults& out) {
 
 void integrator_order(const Case& c, CheckResults& out) {
   std::ostringstream t;
-  for (auto integrator : c.integrators) {
+  const IntegratorOrderSpec& spec = c.checks.integrators;
+  for (auto integrator : spec.integrators) {
     const std::string name(name_of(integrator_names, integrator));
-    const auto samples = sources::measure_order(integrator, c.dts, c.scene.t_end);
+    const auto samples = sources::measure_order(integrator, spec.dts, spec.t_end);
     std::vector<double> x, y;
     for (const auto& s : samples) {
       out.rows.push_back({{"integrator", name}, {"dt", s.dt}, {"error", s.error}});
@@ -138,7 +140,7 @@ void integrator_order(const Case& c, CheckResults& out) {
                         {"resolutions", samples.size()}});
     t << name << ": order " << std::fixed << std::setprecision(3) << fit.slope << " +- "
       << fit.slope_stderr << std::defaultfloat << " over " << samples.size() << " step sizes\n";
-    for (const auto& b : c.expect.integrator) {
+    for (const auto& b : spec.expect.integrator) {
       if (b.integrator && *b.integrator != integrator) continue;
       if (b.min)
         out.verdicts.push_back(

@@ -32,7 +32,7 @@ std::vector<std::pair<double, double>> series_of(const json& j) {
 }
 
 bool compares_fields(const Case& c) {
-  return std::any_of(c.fields.begin(), c.fields.end(), per_element);
+  return std::any_of(c.compare.fields.begin(), c.compare.fields.end(), per_element);
 }
 
 /// The reference's case: the scene and compared fields of `c`, default limits (a fine run
@@ -52,7 +52,7 @@ json to_json(const ConvergedRun& r) {
     errors[std::string(name_of(field_names, f))] = {{"L1", n.L1}, {"L2", n.L2}, {"Linf", n.Linf}};
   json j = {{"type", "converged-grid"},
             {"id", r.id},
-            {"method", name_of(method_names, r.choice.method)},
+            {"method", r.choice.method},
             {"riemann", r.choice.riemann},
             {"limiter", r.choice.limiter},
             {"cfl", r.choice.cfl},

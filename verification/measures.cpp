@@ -9,7 +9,7 @@
 #include <memory>
 #include <numbers>
 
-#include "reference/factory.hpp"
+#include "reference/references.hpp"
 #include "solver/ic/initial_state.hpp"
 #include "verification/converged.hpp"
 #include "verification/sweep.hpp"
@@ -114,17 +114,10 @@ std::optional<double> growth_rate(std::span<const std::pair<double, double>> ser
 }
 
 Reference make_reference(const Case& c) {
-  if (c.reference == ReferenceType::advection) {
-    const auto ic = std::get<AdvectionIC>(c.scene.initial);
-    const double length = c.scene.box[0];
-    return [ic, length](const std::array<double, 3>& x, double t) {
-      return ExactValue{0, 0, 0, ic::advection_value(ic, x[0], length, t)};
-    };
-  }
-  if (c.reference == ReferenceType::converged_grid) {
+  if (c.reference == "converged-grid") {
     if (!c.converged || c.converged->final.size() == 0) return {};
     const std::shared_ptr<const ConvergedRun> run = c.converged;
-    const std::array<double, 3> centre = c.centre;
+    const std::array<double, 3> centre = c.compare.centre;
     return [run, centre](const std::array<double, 3>& x, double) {
       const GasState w = interpolate(run->final, x);
       ExactValue e{w.rho, w.v[0], w.p, 0};
@@ -135,11 +128,12 @@ Reference make_reference(const Case& c) {
   if (!c.reference_params) return {};
   const std::shared_ptr<const reference::Reference> ref =
       reference::make_reference(*c.reference_params);
-  const std::array<double, 3> centre = c.centre;
-  const bool jumps = c.exclude_jump_width > 0;
+  const std::array<double, 3> centre = c.compare.centre;
+  const bool jumps = c.compare.exclude_jump_width > 0;
   return [ref, centre, jumps](const std::array<double, 3>& x, double t) {
     const reference::FlowState w = ref->at(x, t);
-    ExactValue e{w.rho, w.v[0], w.p, 0};
+    // q: the scalar of the advection reference, which reports it as its density.
+    ExactValue e{w.rho, w.v[0], w.p, w.rho};
     e.vphi = azimuthal(w.v, x, centre);
     if (jumps) e.jump = ref->jump_distance(x, t);
     return e;
@@ -158,18 +152,19 @@ std::map<Field, Norms> error_norms(const Case& c, const Snapshot& s, const Refer
   std::vector<ExactValue> exact;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const auto& x = s.coordinates[i];
-    if (!(x[0] >= c.region[0] && x[0] <= c.region[1])) continue;
-    if (c.radius) {
+    if (!(x[0] >= c.compare.region[0] && x[0] <= c.compare.region[1])) continue;
+    if (c.compare.radius) {
       double r2 = 0;
       for (int d = 0; d < s.dimension; ++d) {
-        const double dx = x[static_cast<std::size_t>(d)] - c.centre[static_cast<std::size_t>(d)];
+        const double dx =
+            x[static_cast<std::size_t>(d)] - c.compare.centre[static_cast<std::size_t>(d)];
         r2 += dx * dx;
       }
       const double r = std::sqrt(r2);
-      if (!(r >= (*c.radius)[0] && r <= (*c.radius)[1])) continue;
+      if (!(r >= (*c.compare.radius)[0] && r <= (*c.compare.radius)[1])) continue;
     }
     const ExactValue e = reference(x, s.time);
-    if (c.exclude_jump_width > 0 && !(e.jump > c.exclude_jump_width)) continue;
+    if (c.compare.exclude_jump_width > 0 && !(e.jump > c.compare.exclude_jump_width)) continue;
     inside.push_back(i);
     exact.push_back(e);
   }
@@ -181,7 +176,7 @@ std::map<Field, Norms> error_norms(const Case& c, const Snapshot& s, const Refer
     volume[k] = grid ? cell_volume : s.masses[i] / s.densities[i];
   }
   std::vector<double> e(inside.size());
-  for (Field f : c.fields) {
+  for (Field f : c.compare.fields) {
     if (!per_element(f)) continue;
     for (std::size_t k = 0; k < inside.size(); ++k) {
       const std::size_t i = inside[k];
@@ -196,7 +191,7 @@ std::map<Field, Norms> error_norms(const Case& c, const Snapshot& s, const Refer
           e[k] = s.pressures[i] - exact[k].p;
           break;
         case Field::vphi:
-          e[k] = azimuthal(s.velocities[i], s.coordinates[i], c.centre) - exact[k].vphi;
+          e[k] = azimuthal(s.velocities[i], s.coordinates[i], c.compare.centre) - exact[k].vphi;
           break;
         case Field::q:
           e[k] = s.densities[i] - exact[k].q;
@@ -212,19 +207,20 @@ std::map<Field, Norms> error_norms(const Case& c, const Snapshot& s, const Refer
 
 std::optional<double> front_offset(const Case& c, const Snapshot& s, const Reference& reference,
                                    int resolution) {
-  if (!c.front_density || !reference) return std::nullopt;
+  if (!c.compare.front_density || !reference) return std::nullopt;
   double run = -1, ref = -1;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const auto& x = s.coordinates[i];
-    if (!(x[0] >= c.region[0] && x[0] <= c.region[1])) continue;
+    if (!(x[0] >= c.compare.region[0] && x[0] <= c.compare.region[1])) continue;
     double r2 = 0;
     for (int d = 0; d < s.dimension; ++d) {
-      const double dx = x[static_cast<std::size_t>(d)] - c.centre[static_cast<std::size_t>(d)];
+      const double dx =
+          x[static_cast<std::size_t>(d)] - c.compare.centre[static_cast<std::size_t>(d)];
       r2 += dx * dx;
     }
     const double r = std::sqrt(r2);
-    if (s.densities[i] > *c.front_density) run = std::max(run, r);
-    if (reference(x, s.time).rho > *c.front_density) ref = std::max(ref, r);
+    if (s.densities[i] > *c.compare.front_density) run = std::max(run, r);
+    if (reference(x, s.time).rho > *c.compare.front_density) ref = std::max(ref, r);
   }
   if (ref < 0 || run < 0) return std::nullopt;
   return (run - ref) / (c.scene.box[0] / resolution);
@@ -252,7 +248,7 @@ std::vector<Fit> fit_orders(const Case& c, std::span<const RunRecord> runs) {
   }
   std::vector<Fit> out;
   for (const auto& [k, members] : groups) {
-    for (Field f : c.fields)
+    for (Field f : c.compare.fields)
       for (Norm n : {Norm::L1, Norm::L2, Norm::Linf}) {
         std::map<int, double> by_resolution;
         for (const RunRecord* r : members) {
@@ -278,7 +274,7 @@ std::vector<Fit> fit_orders(const Case& c, std::span<const RunRecord> runs) {
 }
 
 bool matches(const Selector& s, const MethodChoice& ch) {
-  const Relevance r = relevance(ch.method);
+  const Axes r = axes_of(ch.method);
   if (s.method && *s.method != ch.method) return false;
   if (s.kernel && (!r.kernel || *s.kernel != ch.kernel)) return false;
   if (s.eta && (!r.kernel || *s.eta != ch.eta)) return false;

@@ -33,9 +33,9 @@ double azimuthal(const std::array<double, 3>& v, const std::array<double, 3>& x,
                  const std::array<double, 3>& centre);
 
 /// The case's reference solution (empty for reference type none, and for converged-grid until
-/// Case::converged holds the run or when it kept no final state): the advected profile, the
-/// factory reference of c.reference_params through Reference::at and jump_distance, or the
-/// converged run's final state, multilinearly interpolated between its cell centres.
+/// Case::converged holds the run or when it kept no final state): the reference of
+/// c.reference_params (reference/references.hpp) through Reference::at and jump_distance, or
+/// the converged run's final state, multilinearly interpolated between its cell centres.
 Reference make_reference(const Case& c);
 
 /// The norms of each compared field of `snapshot` against `reference` at the snapshot's

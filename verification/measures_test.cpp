@@ -24,8 +24,8 @@ TEST(Norms, HandComputed) {
 
 TEST(Norms, SnapshotAgainstReferenceOverRegion) {
   Case c;
-  c.fields = {Field::rho, Field::p};
-  c.region = {0.0, 0.5};
+  c.compare.fields = {Field::rho, Field::p};
+  c.compare.region = {0.0, 0.5};
   Snapshot s;
   s.time = 0.1;
   // Particles of different volume m / rho; the third lies outside the region.
@@ -50,9 +50,9 @@ TEST(Norms, SnapshotAgainstReferenceOverRegion) {
 
 TEST(Norms, JumpWidthAndRadiusLeaveElementsOutAndVphiIsAzimuthal) {
   Case c;
-  c.fields = {Field::rho, Field::vphi};
-  c.region = {0.0, 1.0};
-  c.centre = {0.5, 0.5, 0};
+  c.compare.fields = {Field::rho, Field::vphi};
+  c.compare.region = {0.0, 1.0};
+  c.compare.centre = {0.5, 0.5, 0};
   Snapshot s;
   s.dimension = 2;
   s.grid_shape = {2, 2, 0};
@@ -72,19 +72,19 @@ TEST(Norms, JumpWidthAndRadiusLeaveElementsOutAndVphiIsAzimuthal) {
   auto errors = error_norms(c, s, ref);
   EXPECT_DOUBLE_EQ(errors.at(Field::rho).Linf, 3.0);
   EXPECT_DOUBLE_EQ(errors.at(Field::vphi).Linf, 2.0);
-  c.exclude_jump_width = 0.1;
+  c.compare.exclude_jump_width = 0.1;
   errors = error_norms(c, s, ref);
   EXPECT_DOUBLE_EQ(errors.at(Field::rho).L1, 1.5);  // (1 + 2) / 2
   EXPECT_DOUBLE_EQ(errors.at(Field::vphi).Linf, 0.0);
-  c.radius = std::array<double, 2>{0.3, 1.0};  // both left are 0.25 from the centre
+  c.compare.radius = std::array<double, 2>{0.3, 1.0};  // both left are 0.25 from the centre
   EXPECT_THROW(error_norms(c, s, ref), Error);
 }
 
 TEST(Front, OffsetInCellsBetweenRunAndReferenceFronts) {
   Case c;
-  c.region = {0.0, 1.0};
+  c.compare.region = {0.0, 1.0};
   c.scene.box = {1, 1, 1};
-  c.front_density = 2.5;
+  c.compare.front_density = 2.5;
   Snapshot s;
   s.dimension = 1;
   for (int i = 0; i < 10; ++i) {
@@ -95,7 +95,7 @@ TEST(Front, OffsetInCellsBetweenRunAndReferenceFronts) {
     return ExactValue{x[0] < 0.6 ? 4.0 : 1.0, 0, 0, 0};  // reference front: the cell at 0.55
   };
   EXPECT_NEAR(*front_offset(c, s, ref, 10), -2.0, 1e-12);
-  c.front_density.reset();
+  c.compare.front_density.reset();
   EXPECT_FALSE(front_offset(c, s, ref, 10));
 }
 
@@ -119,19 +119,19 @@ TEST(Fits, RecoverKnownSlope) {
 
 TEST(Fits, OrdersFromRunsAndExpectations) {
   Case c;
-  c.fields = {Field::rho};
+  c.compare.fields = {Field::rho};
   c.scene.box = {2, 1, 1};
   std::vector<RunRecord> runs;
   for (int n : {10, 20, 40, 80}) {
     RunRecord r;
-    r.choice.method = Method::grid_godunov;
+    r.choice.method = "grid-godunov";
     r.choice.resolution = n;
     const double dx = 2.0 / n;
     r.errors[Field::rho] = {0.5 * std::pow(dx, 1.5), std::pow(dx, 1.0), 1.0};
     runs.push_back(r);
   }
   RunRecord bad = runs[0];
-  bad.choice.method = Method::grid_muscl;
+  bad.choice.method = "grid-muscl";
   bad.status = Status::unstable;
   runs.push_back(bad);  // not ok: in no fit
   const auto fits = fit_orders(c, runs);
@@ -140,11 +140,11 @@ TEST(Fits, OrdersFromRunsAndExpectations) {
   EXPECT_NEAR(fits[1].order, 1.0, 1e-12);
   EXPECT_NEAR(fits[2].order, 0.0, 1e-12);
   EXPECT_EQ(fits[0].points, 4);
-  c.sweep.method = {Method::grid_godunov, Method::grid_muscl};
+  c.sweep.method = {"grid-godunov", "grid-muscl"};
   c.expect.order.push_back({{}, Field::rho, Norm::L1, 1.6, std::nullopt});
   c.expect.order.push_back({{}, Field::rho, Norm::L2, 0.9, 1.1});
   ErrorBound linf;
-  linf.select.method = Method::grid_godunov;
+  linf.select.method = "grid-godunov";
   linf.norm = Norm::Linf;
   linf.max = 2.0;
   c.expect.error.push_back(linf);
@@ -206,7 +206,7 @@ TEST(Series, GrowthRateIsTheSlopeOfLnValueInsideTheWindow) {
 TEST(ConvergedReference, InterpolatesTheGridLinearly) {
   // rho and p of grid_snapshot are bilinear in (x, y): reproduced exactly between centres.
   Case c;
-  c.reference = ReferenceType::converged_grid;
+  c.reference = "converged-grid";
   EXPECT_FALSE(make_reference(c));  // not computed yet: no reference
   auto run = std::make_shared<ConvergedRun>();
   run->final = grid_snapshot(8, [](double x, double y) { return x - y; });
@@ -225,7 +225,7 @@ TEST(ConvergedReference, InterpolatesTheGridLinearly) {
 TEST(Expectations, StatusBoundMatchesStatusAndReason) {
   Case c;
   RunRecord a, b;
-  a.choice.method = b.choice.method = Method::sph;
+  a.choice.method = b.choice.method = "sph";
   a.choice.kernel = "cubic-spline";
   b.choice.kernel = "wendland-c2";
   a.status = Status::unstable;

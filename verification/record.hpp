@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "verification/case_file.hpp"
+#include "verification/case.hpp"
 
 namespace hydro::verification {
 

@@ -38,10 +38,10 @@ double number_of(const json& j) {
 }  // namespace
 
 json to_json(const RunRecord& r) {
-  const Relevance rel = relevance(r.choice.method);
+  const Axes rel = axes_of(r.choice.method);
   json j;
   j["id"] = r.id;
-  j["method"] = name_of(method_names, r.choice.method);
+  j["method"] = r.choice.method;
   j["kernel"] = rel.kernel ? json(r.choice.kernel) : json(nullptr);
   j["eta"] = rel.kernel ? json(r.choice.eta) : json(nullptr);
   j["riemann"] = rel.riemann ? json(r.choice.riemann) : json(nullptr);
@@ -89,7 +89,7 @@ RunRecord record_from_json(const json& j) {
   try {
     RunRecord r;
     r.id = j.at("id").get<std::string>();
-    r.choice.method = parse_name(method_names, j.at("method").get<std::string>(), "method");
+    r.choice.method = j.at("method").get<std::string>();
     if (!j.at("kernel").is_null()) r.choice.kernel = j.at("kernel").get<std::string>();
     if (!j.at("eta").is_null()) r.choice.eta = j.at("eta").get<double>();
     if (!j.at("riemann").is_null()) r.choice.riemann = j.at("riemann").get<std::string>();
@@ -138,19 +138,20 @@ json results_json(const Case& c, const ResultsHeader& h, std::span<const RunReco
   j["dimension"] = c.scene.dimension;
   j["t_end"] = c.scene.t_end;
   j["box"] = std::vector<double>(c.scene.box.begin(), c.scene.box.begin() + c.scene.dimension);
-  j["reference"] = name_of(reference_names, c.reference);
-  j["region"] = c.region;
-  j["centre"] = std::vector<double>(c.centre.begin(), c.centre.begin() + c.scene.dimension);
-  j["radius"] = c.radius ? json(*c.radius) : json(nullptr);
+  j["reference"] = c.reference;
+  j["region"] = c.compare.region;
+  j["centre"] =
+      std::vector<double>(c.compare.centre.begin(), c.compare.centre.begin() + c.scene.dimension);
+  j["radius"] = c.compare.radius ? json(*c.compare.radius) : json(nullptr);
   if (c.converged) j["reference_run"] = to_json(*c.converged);
   if (c.series) {
     j["series"] = {{"measure", name_of(series_measure_names, c.series->measure)},
                    {"times", c.series->times},
                    {"fit", c.series->fit}};
   }
-  j["exclude_jump_width"] = c.exclude_jump_width;
+  j["exclude_jump_width"] = c.compare.exclude_jump_width;
   json fields = json::array();
-  for (Field f : c.fields) fields.push_back(name_of(field_names, f));
+  for (Field f : c.compare.fields) fields.push_back(name_of(field_names, f));
   j["fields"] = fields;
   j["command"] = h.command;
   j["git"] = h.git;
@@ -160,17 +161,17 @@ json results_json(const Case& c, const ResultsHeader& h, std::span<const RunReco
   if (const Reference ref = make_reference(c)) {
     constexpr int samples = 1000;
     const bool radial = c.scene.dimension > 1;
-    const double start = radial ? c.centre[0] : 0.0;
+    const double start = radial ? c.compare.centre[0] : 0.0;
     json profile = {{"x", json::array()}, {"axis", radial ? "r" : "x"}};
-    for (Field f : c.fields)
+    for (Field f : c.compare.fields)
       if (per_element(f)) profile[std::string(name_of(field_names, f))] = json::array();
     for (int i = 0; i < samples; ++i) {
       const double s = (i + 0.5) / samples * (c.scene.box[0] - start);
-      const std::array<double, 3> x{start + s, radial ? c.centre[1] : 0.5 * c.scene.box[1],
-                                    radial ? c.centre[2] : 0.5 * c.scene.box[2]};
+      const std::array<double, 3> x{start + s, radial ? c.compare.centre[1] : 0.5 * c.scene.box[1],
+                                    radial ? c.compare.centre[2] : 0.5 * c.scene.box[2]};
       const ExactValue e = ref(x, c.scene.t_end);
       profile["x"].push_back(radial ? s : x[0]);
-      for (Field f : c.fields) {
+      for (Field f : c.compare.fields) {
         if (!per_element(f)) continue;
         const double v = f == Field::rho    ? e.rho
                          : f == Field::u    ? e.u
@@ -186,8 +187,8 @@ json results_json(const Case& c, const ResultsHeader& h, std::span<const RunReco
   for (const auto& r : runs) j["runs"].push_back(to_json(r));
   j["fits"] = json::array();
   for (const auto& f : fits) {
-    const Relevance rel = relevance(f.choice.method);
-    j["fits"].push_back({{"method", name_of(method_names, f.choice.method)},
+    const Axes rel = axes_of(f.choice.method);
+    j["fits"].push_back({{"method", f.choice.method},
                          {"kernel", rel.kernel ? json(f.choice.kernel) : json(nullptr)},
                          {"eta", rel.kernel ? json(f.choice.eta) : json(nullptr)},
                          {"riemann", rel.riemann ? json(f.choice.riemann) : json(nullptr)},
@@ -213,7 +214,7 @@ std::string results_csv(const Case& c, std::span<const RunRecord> runs) {
   os.precision(17);
   os << "id,method,kernel,eta,riemann,limiter,cfl,resolution,particles,status,steps,"
         "element_steps,wall_s,cpu_s,cost_per_element_step_s,peak_rss_mb,state_bytes";
-  for (Field f : c.fields)
+  for (Field f : c.compare.fields)
     for (Norm n : {Norm::L1, Norm::L2, Norm::Linf})
       os << ',' << name_of(field_names, f) << '_' << name_of(norm_names, n);
   os << ",reason\n";
@@ -229,7 +230,7 @@ std::string results_csv(const Case& c, std::span<const RunRecord> runs) {
                           "resolution", "particles", "status", "steps", "element_steps", "wall_s",
                           "cpu_s", "cost_per_element_step_s", "peak_rss_mb", "state_bytes"})
       os << cell(k) << ',';
-    for (Field f : c.fields) {
+    for (Field f : c.compare.fields) {
       const auto e = r.errors.find(f);
       for (Norm n : {Norm::L1, Norm::L2, Norm::Linf}) {
         if (e != r.errors.end()) os << e->second.get(n);

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "solver/io/snapshot.hpp"
+#include "verification/case_file.hpp"
 #include "verification/commands.hpp"
 #include "verification/runner.hpp"
 
@@ -30,7 +31,7 @@ void add_run(CLI::App& app, int& status) {
     const SweepPoint point = expand(c).front();
     Snapshot snap;
     const RunRecord r =
-        run_point(c, point, run_scheme, make_reference(c), hardware_cores(), true, &snap);
+        run_point(c, point, run_method, make_reference(c), hardware_cores(), true, &snap);
     std::filesystem::create_directories(opts->out);
     const auto path = std::filesystem::path(opts->out) / (c.name + ".hdf5");
     if (snap.size() > 0) io::write_snapshot(snap, path);

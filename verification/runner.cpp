@@ -102,7 +102,8 @@ RunRecord run_point(const Case& c, const SweepPoint& point, const Scheme& scheme
     rec.reason = "timed out after " + std::to_string(rec.wall_s) +
                  " s (limits.wall_seconds = " + std::to_string(c.limits.wall_seconds) + ")";
   }
-  const bool growth = std::find(c.fields.begin(), c.fields.end(), Field::growth) != c.fields.end();
+  const bool growth = std::find(c.compare.fields.begin(), c.compare.fields.end(), Field::growth) !=
+                      c.compare.fields.end();
   // NaN without one (a std::optional here trips GCC 12's -Wmaybe-uninitialized).
   const double reference_rate = c.converged && c.converged->growth_rate
                                     ? *c.converged->growth_rate

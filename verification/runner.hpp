@@ -8,16 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "solver/families.hpp"
 #include "verification/measures.hpp"
 #include "verification/sweep.hpp"
 
 namespace hydro::verification {
 
-/// A simulation: configuration in, result out (grid::run, or a test double).
+/// A simulation: configuration in, result out (run_method of families.hpp, or a test double).
 using Scheme = std::function<RunResult(const RunConfig&)>;
-
-/// The schemes of this build, chosen by config.choice.method.
-RunResult run_scheme(const RunConfig& config);
 
 /// Runs one point and measures it. `threads` goes to the scheme (OpenMP inside a run); CPU
 /// time is the calling thread's (CLOCK_THREAD_CPUTIME_ID) unless `process_cpu` (jobs = 1,

@@ -1,6 +1,7 @@
 // The runner and the driver with a deterministic test scheme: statuses, --jobs bit-identity,
 // results written after every run, and reuse after an interrupted sweep.
 #include "verification/runner.hpp"
+#include "verification/case_file.hpp"
 
 #include <gtest/gtest.h>
 

@@ -13,27 +13,6 @@
 
 namespace hydro::verification {
 
-Relevance relevance(Method method) {
-  switch (method) {
-    case Method::sph:
-      return {true, false, false};
-    case Method::mfv:
-    case Method::mfm:
-      return {true, true, true};
-    case Method::grid_godunov:
-      return {false, true, false};
-    case Method::grid_waf:
-    case Method::grid_muscl:
-      return {false, true, true};
-    case Method::advection_pwconst:
-      return {false, false, false};
-    case Method::advection_pwlin:
-    case Method::advection_waf:
-      return {false, false, true};
-  }
-  return {};
-}
-
 namespace {
 
 std::vector<std::string> split(const std::string& list) {
@@ -42,22 +21,6 @@ std::vector<std::string> split(const std::string& list) {
   std::istringstream is(list);
   while (std::getline(is, item, ','))
     if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-template <class E, std::size_t N>
-std::vector<E> names(const NameTable<E, N>& table, const std::string& option,
-                     const std::string& list, std::string_view what, bool allow_all) {
-  std::vector<E> out;
-  if (allow_all && list == "all") {
-    for (const auto& [n, v] : table) out.push_back(v);
-    return out;
-  }
-  try {
-    for (const auto& s : split(list)) out.push_back(parse_name(table, s, what));
-  } catch (const Error& e) {
-    throw Error(option + ": " + e.what());
-  }
   return out;
 }
 
@@ -97,11 +60,6 @@ std::string number(double x) {
   return std::string(buf, r.ptr);
 }
 
-template <class T>
-void replace_if_given(std::vector<T>& axis, const std::vector<T>& with) {
-  if (!with.empty()) axis = with;
-}
-
 void apply(SweepAxes& a, const SweepAxes& o) {
   replace_if_given(a.resolution, o.resolution);
   replace_if_given(a.method, o.method);
@@ -117,7 +75,8 @@ void apply(SweepAxes& a, const SweepAxes& o) {
 void parse_axis_option(SweepAxes& axes, const std::string& option, const std::string& list) {
   if (split(list).empty()) throw Error(option + ": empty list");
   if (option == "--methods") {
-    axes.method = names(method_names, option, list, "method", false);
+    if (list == "all") throw Error(option + ": give the methods by name");
+    axes.method = choices(option, list, method_names(), "method");
   } else if (option == "--kernels") {
     axes.kernel = choices(option, list, kernels::names(), "kernel");
   } else if (option == "--riemann") {
@@ -142,18 +101,19 @@ std::vector<SweepPoint> expand(const Case& c, const SweepOverrides& overrides) {
   std::vector<SweepPoint> out;
   std::set<std::string> seen;
   const MethodChoice defaults;
-  for (Method m : general.method) {
+  for (const std::string& m : general.method) {
     // The method's own axes replace the general ones; the command line replaces both.
     SweepAxes a = general;
     if (const auto it = c.sweep_of.find(m); it != c.sweep_of.end()) apply(a, it->second);
     if (const auto it = c.quick_of.find(m); overrides.quick && it != c.quick_of.end())
       apply(a, it->second);
     apply(a, overrides.axes);
-    const Relevance r = relevance(m);
-    const std::vector<std::string> kernels = r.kernel ? a.kernel : std::vector{defaults.kernel};
+    const Axes r = axes_of(m);
+    const std::vector<std::string> kernel_axis = r.kernel ? a.kernel : std::vector{defaults.kernel};
     const std::vector<std::string> solvers = r.riemann ? a.riemann : std::vector{defaults.riemann};
     const std::vector<std::string> limiters = r.limiter ? a.limiter : std::vector{defaults.limiter};
-    for (const auto& k : kernels) {
+    const auto options = c.options.find(method_info(m).family);
+    for (const auto& k : kernel_axis) {
       // No eta given: each kernel's own default (a lattice density error below 1e-3).
       const std::vector<double> etas = !r.kernel ? std::vector{defaults.eta}
                                        : a.eta.empty()
@@ -164,7 +124,8 @@ std::vector<SweepPoint> expand(const Case& c, const SweepOverrides& overrides) {
           for (auto lim : limiters)
             for (double cfl : a.cfl)
               for (int n : a.resolution) {
-                MethodChoice ch{m, rs, lim, k, eta, n, cfl, c.sph, c.meshless};
+                MethodChoice ch{m, rs, lim, k, eta, n, cfl, {}};
+                if (options != c.options.end()) ch.options = options->second;
                 std::string id = run_id(c, ch);
                 if (seen.insert(id).second) out.push_back({ch, std::move(id)});
               }
@@ -174,8 +135,8 @@ std::vector<SweepPoint> expand(const Case& c, const SweepOverrides& overrides) {
 }
 
 std::string label(const MethodChoice& ch) {
-  const Relevance r = relevance(ch.method);
-  std::string s(name_of(method_names, ch.method));
+  const Axes r = axes_of(ch.method);
+  std::string s = ch.method;
   auto add = [&s](std::string_view part) {
     s += ' ';
     s += part;

@@ -5,19 +5,18 @@
 #include <string>
 #include <vector>
 
-#include "verification/case_file.hpp"
+#include "verification/case.hpp"
 
 namespace hydro::verification {
 
-/// The axes a method uses; the others are collapsed to one point and written as null.
-struct Relevance {
-  bool kernel = false;  ///< kernel and eta
-  bool riemann = false;
-  bool limiter = false;
-};
-Relevance relevance(Method method);
+/// The axes `method` uses (methods.hpp); the others are collapsed to one point and written as
+/// null. Error for an unknown method.
+inline const Axes& axes_of(const std::string& method) {
+  return method_info(method).axes;
+}
 
-/// One point of a sweep: the method choice (unused axes keep their defaults) and its id.
+/// One point of a sweep: the method choice (unused axes keep their defaults; the options of
+/// the method's family from the case) and its id.
 struct SweepPoint {
   MethodChoice choice;
   std::string id;

@@ -1,5 +1,6 @@
 // Sweep expansion: Cartesian product, axes a method does not use collapsed, overrides, ids.
 #include "verification/sweep.hpp"
+#include "verification/case_file.hpp"
 
 #include "solver/kernels/by_name.hpp"
 #include "solver/particles/smoothing_length.hpp"
@@ -14,7 +15,7 @@ namespace {
 
 Case sample_case() {
   Case c = load_case(std::filesystem::path(HYDRO_SOURCE_DIR) / "verification/testdata/valid.toml");
-  c.sweep.method = {Method::grid_godunov, Method::grid_muscl, Method::sph, Method::mfm};
+  c.sweep.method = {"grid-godunov", "grid-muscl", "sph", "mfm"};
   c.sweep.riemann = {"exact", "hllc"};
   c.sweep.limiter = {"minmod", "vanleer", "mc"};
   c.sweep.kernel = {"cubic-spline", "wendland-c2"};
@@ -33,10 +34,10 @@ TEST(Sweep, ProductWithCollapsedAxes) {
   for (const auto& p : points) ids.insert(p.id);
   EXPECT_EQ(ids.size(), points.size());
   // The order: method outermost, resolution innermost.
-  EXPECT_EQ(points[0].choice.method, Method::grid_godunov);
+  EXPECT_EQ(points[0].choice.method, "grid-godunov");
   EXPECT_EQ(points[0].choice.resolution, 16);
   EXPECT_EQ(points[2].choice.resolution, 64);
-  EXPECT_EQ(points.back().choice.method, Method::mfm);
+  EXPECT_EQ(points.back().choice.method, "mfm");
 }
 
 TEST(Sweep, OverridesAndQuick) {
@@ -59,14 +60,14 @@ TEST(Sweep, OverridesAndQuick) {
 
 TEST(Sweep, MethodTablesReplaceTheGeneralAxesForTheirMethod) {
   Case c = sample_case();
-  c.sweep.method = {Method::grid_godunov, Method::sph};
+  c.sweep.method = {"grid-godunov", "sph"};
   c.sweep.riemann = {"hllc"};
   c.sweep.eta = {};
-  c.sweep_of[Method::sph].resolution = {8, 12};
-  c.sweep_of[Method::sph].kernel = {"wendland-c4"};
+  c.sweep_of["sph"].resolution = {8, 12};
+  c.sweep_of["sph"].kernel = {"wendland-c4"};
   c.quick.resolution = {4, 5, 6};
-  c.quick_of[Method::sph].resolution = {3};
-  auto count = [](const std::vector<SweepPoint>& points, Method m) {
+  c.quick_of["sph"].resolution = {3};
+  auto count = [](const std::vector<SweepPoint>& points, std::string m) {
     return std::count_if(points.begin(), points.end(),
                          [m](const SweepPoint& p) { return p.choice.method == m; });
   };
@@ -80,12 +81,12 @@ TEST(Sweep, MethodTablesReplaceTheGeneralAxesForTheirMethod) {
   SweepOverrides o;
   o.quick = true;
   const auto quick = expand(c, o);
-  EXPECT_EQ(count(quick, Method::grid_godunov), 3);
-  ASSERT_EQ(count(quick, Method::sph), 1);
+  EXPECT_EQ(count(quick, "grid-godunov"), 3);
+  ASSERT_EQ(count(quick, "sph"), 1);
   EXPECT_EQ(quick.back().choice.resolution, 3);
   // Without [quick.sph], SPH keeps its [sweep.sph] resolutions under --quick.
   c.quick_of.clear();
-  EXPECT_EQ(count(expand(c, o), Method::sph), 2);
+  EXPECT_EQ(count(expand(c, o), "sph"), 2);
   // The command line replaces every method's axes.
   parse_axis_option(o.axes, "--resolutions", "20");
   for (const auto& p : expand(c, o)) EXPECT_EQ(p.choice.resolution, 20);
@@ -94,7 +95,7 @@ TEST(Sweep, MethodTablesReplaceTheGeneralAxesForTheirMethod) {
 TEST(Sweep, IdsAreStableAndFollowTheConfiguration) {
   const Case c = sample_case();
   MethodChoice a;
-  a.method = Method::grid_godunov;
+  a.method = "grid-godunov";
   MethodChoice b = a;
   b.kernel = "wendland-c6";  // unused by grid-godunov: same run
   EXPECT_EQ(run_id(c, a), run_id(c, b));

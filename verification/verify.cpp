@@ -148,7 +148,7 @@ VerifyOutcome verify_case(const Case& input, const VerifyOptions& options, std::
   const ResultsHeader header{options.command, git_version()};
   VerifyOutcome outcome;
   Case c = input;
-  if (c.reference == ReferenceType::converged_grid) {
+  if (c.reference == "converged-grid") {
     try {
       c.converged = converged_reference(input, folder, scheme, log);
     } catch (const Error& e) {

@@ -31,7 +31,7 @@ struct VerifyOutcome {
 
 /// Runs case `c` (of any type) into options.out / c.name; progress and summary go to `log`.
 VerifyOutcome verify_case(const Case& c, const VerifyOptions& options, std::ostream& log,
-                          const Scheme& scheme = run_scheme);
+                          const Scheme& scheme = run_method);
 
 /// The fits as a text table (method, field, norm, order +- stderr, resolutions).
 std::string fits_table(const std::vector<Fit>& fits);

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "verification/case_file.hpp"
 #include "verification/program.hpp"
 #include "verification/verify.hpp"
 

@@ -46,11 +46,11 @@ void step_loop(benchmark::State& state, Sim& sim) {
 void BM_FaceClosureSoundWave1D(benchmark::State& state) {
   using K = kernels::CubicSpline<1>;
   constexpr int n = 512;
-  RunConfig c = particles::test_scenes::periodic(1, 1, n, Method::mfm, "cubic-spline", 0.4);
+  RunConfig c = particles::test_scenes::periodic(1, 1, n, "mfm", "cubic-spline", 0.4);
   c.choice.eta = 1.155;
   c.choice.limiter = "none";
-  c.choice.meshless.pairwise_limiter = false;
-  c.choice.meshless.face_closure = closure_of(state);
+  family_options<MeshlessOptions>(c.choice).pairwise_limiter = false;
+  family_options<MeshlessOptions>(c.choice).face_closure = closure_of(state);
   Snapshot ic = ic::from_scene(c.scene, n);
   const double amplitude = 1e-6, cs = std::sqrt(c.scene.gamma);
   for (std::size_t i = 0; i < ic.size(); ++i) {
@@ -66,9 +66,9 @@ void BM_FaceClosureSoundWave1D(benchmark::State& state) {
 void BM_FaceClosureRandomShear2D(benchmark::State& state) {
   using K = kernels::WendlandC4<2>;
   constexpr int n = 64;
-  RunConfig c = particles::test_scenes::periodic(2, 1, n, Method::mfm, "wendland-c4", 0.8);
+  RunConfig c = particles::test_scenes::periodic(2, 1, n, "mfm", "wendland-c4", 0.8);
   c.scene.arrangement = Arrangement::random;
-  c.choice.meshless.face_closure = closure_of(state);
+  family_options<MeshlessOptions>(c.choice).face_closure = closure_of(state);
   Snapshot ic = ic::from_scene(c.scene, n);
   for (std::size_t i = 0; i < ic.size(); ++i)
     ic.velocities[i][0] = 0.1 * std::sin(2 * std::numbers::pi * ic.coordinates[i][1]);

@@ -6,7 +6,7 @@
 
 namespace {
 
-hydro::RunConfig sod(hydro::Method method, int dimension, int resolution) {
+hydro::RunConfig sod(std::string method, int dimension, int resolution) {
   hydro::RunConfig c;
   c.scene.dimension = dimension;
   c.scene.gamma = 1.4;
@@ -27,11 +27,11 @@ hydro::RunConfig sod(hydro::Method method, int dimension, int resolution) {
 }
 
 /// A whole run (set-up, time loop, snapshot), as the seed's C code was timed.
-void run_rate(benchmark::State& state, hydro::Method method, int dimension) {
+void run_rate(benchmark::State& state, std::string method, int dimension) {
   const hydro::RunConfig c = sod(method, dimension, static_cast<int>(state.range(0)));
   long long updates = 0;
   for (auto _ : state) {
-    const hydro::RunResult r = hydro::grid::run(c);
+    const hydro::RunResult r = hydro::grid::Family::run(c);
     benchmark::DoNotOptimize(r.final.densities.data());
     updates += r.element_steps;
   }
@@ -40,16 +40,16 @@ void run_rate(benchmark::State& state, hydro::Method method, int dimension) {
 }
 
 void BM_MusclHllc1D(benchmark::State& s) {
-  run_rate(s, hydro::Method::grid_muscl, 1);
+  run_rate(s, "grid-muscl", 1);
 }
 void BM_MusclHllc2D(benchmark::State& s) {
-  run_rate(s, hydro::Method::grid_muscl, 2);
+  run_rate(s, "grid-muscl", 2);
 }
 void BM_GodunovHllc1D(benchmark::State& s) {
-  run_rate(s, hydro::Method::grid_godunov, 1);
+  run_rate(s, "grid-godunov", 1);
 }
 void BM_WafHllc1D(benchmark::State& s) {
-  run_rate(s, hydro::Method::grid_waf, 1);
+  run_rate(s, "grid-waf", 1);
 }
 
 BENCHMARK(BM_MusclHllc1D)->Arg(800)->Arg(3200)->Arg(12800)->Unit(benchmark::kMillisecond);

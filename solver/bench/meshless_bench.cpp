@@ -25,7 +25,7 @@ namespace {
 using namespace hydro;
 
 RunConfig lattice(int dim, int resolution) {
-  return particles::test_scenes::periodic(dim, 1, resolution, Method::mfm, "cubic-spline", 0.3);
+  return particles::test_scenes::periodic(dim, 1, resolution, "mfm", "cubic-spline", 0.3);
 }
 
 /// A started simulation of a small-amplitude sound wave on a lattice.
@@ -86,7 +86,7 @@ BENCHMARK(BM_MeshlessFluxLoop<1>)->Unit(benchmark::kMillisecond)->MinTime(2);
 BENCHMARK(BM_MeshlessFluxLoop<2>)->Unit(benchmark::kMillisecond)->MinTime(2);
 BENCHMARK(BM_MeshlessFluxLoop<3>)->Unit(benchmark::kMillisecond)->MinTime(2);
 
-RunConfig sod(Method method) {
+RunConfig sod(std::string method) {
   return particles::test_scenes::sod(800, method, "cubic-spline", 0.3);
 }
 
@@ -95,11 +95,11 @@ struct Timed {
   RunResult result;
 };
 
-Timed timed(Method method) {
+Timed timed(std::string method) {
   const RunConfig c = sod(method);
   const std::clock_t t0 = std::clock();  // CPU time of the process (the runs use one thread)
   Timed out;
-  out.result = method == Method::sph ? sph::run(c) : meshless::run(c);
+  out.result = method == "sph" ? sph::Family::run(c) : meshless::Family::run(c);
   out.seconds = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
   return out;
 }
@@ -110,7 +110,7 @@ void BM_Sod1DAgainstSph(benchmark::State& state) {
   long long sph_ps = 0, mfm_ps = 0, mfv_ps = 0;
   long sph_steps = 0, mfm_steps = 0, mfv_steps = 0;
   for (auto _ : state) {
-    const Timed s = timed(Method::sph), m = timed(Method::mfm), v = timed(Method::mfv);
+    const Timed s = timed("sph"), m = timed("mfm"), v = timed("mfv");
     if (s.result.status != Status::ok || m.result.status != Status::ok ||
         v.result.status != Status::ok) {
       state.SkipWithError("a Sod run did not end ok");

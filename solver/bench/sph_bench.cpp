@@ -120,14 +120,14 @@ void sod_run(benchmark::State& state, const char* kernel) {
   r.left = {1.0, {0, 0, 0}, 1.0};
   r.right = {0.125, {0, 0, 0}, 0.1};
   c.scene.initial = r;
-  c.choice.method = Method::sph;
+  c.choice.method = "sph";
   c.choice.kernel = kernel;
   c.choice.resolution = 5120;
   c.choice.eta = kernels::default_eta(kernel, 1);
   c.choice.cfl = 0.3;
   long long particle_steps = 0;
   for (auto _ : state) {
-    const RunResult res = sph::run(c);
+    const RunResult res = sph::Family::run(c);
     if (res.status != Status::ok) state.SkipWithError(res.reason.c_str());
     particle_steps += res.element_steps;
   }

@@ -20,19 +20,19 @@ using testing::riemann_config;
 using testing::riemann_l1_rho;
 
 constexpr std::string kSolvers[] = {"exact", "hllc", "trrs", "tsrs"};
-constexpr Method kMethods[] = {Method::grid_godunov, Method::grid_muscl, Method::grid_waf};
+constexpr std::string kMethods[] = {"grid-godunov", "grid-muscl", "grid-waf"};
 
-std::string label(Method m, std::string s, std::string l) {
-  return std::string(name_of(method_names, m)) + "/" + std::string(s) + "/" + std::string(l);
+std::string label(std::string m, std::string s, std::string l) {
+  return std::string(m) + "/" + std::string(s) + "/" + std::string(l);
 }
 
 /// L1(rho) against the exact solution at 100..800 cells; returns the fitted order.
-double sod_order(Method m, std::string s, std::string l) {
+double sod_order(std::string m, std::string s, std::string l) {
   const std::vector<int> n{100, 200, 400, 800};
   std::vector<double> err;
   for (int cells : n) {
     const RunConfig c = riemann_config(m, s, l, cells);
-    const RunResult r = run(c);
+    const RunResult r = Family::run(c);
     EXPECT_EQ(r.status, Status::ok) << label(m, s, l) << ": " << r.reason;
     EXPECT_EQ(r.final.time, 0.2);
     err.push_back(riemann_l1_rho(c, r.final));
@@ -47,20 +47,20 @@ double sod_order(Method m, std::string s, std::string l) {
 TEST(GridEuler, SodConvergesForEveryMethodAndRiemannSolver) {
   // With a shock and a contact the L1 error converges at order <= 1 (the discontinuities
   // are O(dx) wide); first-order schemes smear the contact as dx^(1/2) (Leveque 2002, 8.7).
-  for (Method m : kMethods)
+  for (std::string m : kMethods)
     for (std::string s : kSolvers) {
-      const double p = sod_order(m, s, m == Method::grid_godunov ? "none" : "vanleer");
+      const double p = sod_order(m, s, m == "grid-godunov" ? "none" : "vanleer");
       EXPECT_GE(p, 0.5) << label(m, s, "vanleer");
       EXPECT_LE(p, 1.2) << label(m, s, "vanleer");
     }
 }
 
 TEST(GridEuler, ObserveSeesTheStateAtEachOutputTimeExactly) {
-  RunConfig c = riemann_config(Method::grid_muscl, "hllc", "vanleer", 100);
+  RunConfig c = riemann_config("grid-muscl", "hllc", "vanleer", 100);
   c.scene.output_times = {0, 0.05, 0.1, 0.2};
   std::vector<Snapshot> seen;
   c.observe = [&](const Snapshot& s) { seen.push_back(s); };
-  const RunResult r = run(c);
+  const RunResult r = Family::run(c);
   ASSERT_EQ(r.status, Status::ok) << r.reason;
   ASSERT_EQ(seen.size(), 4u);
   for (std::size_t k = 0; k < seen.size(); ++k) EXPECT_EQ(seen[k].time, c.scene.output_times[k]);
@@ -71,7 +71,7 @@ TEST(GridEuler, ObserveSeesTheStateAtEachOutputTimeExactly) {
 TEST(GridEuler, MusclWithEveryTvdLimiterConvergesOnSod) {
   // The seed's MC limiter had no slope form, so MUSCL + MC stopped: here it must run.
   for (std::string l : {"minmod", "superbee", "mc"}) {
-    const double p = sod_order(Method::grid_muscl, "hllc", l);
+    const double p = sod_order("grid-muscl", "hllc", l);
     EXPECT_GE(p, 0.5) << l;
     EXPECT_LE(p, 1.2) << l;
   }
@@ -84,9 +84,8 @@ TEST(GridEuler, ExactSolverOnToroTest2Converges) {
   std::vector<int> n{100, 200, 400, 800};
   std::vector<double> err;
   for (int cells : n) {
-    const RunConfig c =
-        riemann_config(Method::grid_godunov, "exact", "none", cells, left, right, 0.15);
-    const RunResult r = run(c);
+    const RunConfig c = riemann_config("grid-godunov", "exact", "none", cells, left, right, 0.15);
+    const RunResult r = Family::run(c);
     ASSERT_EQ(r.status, Status::ok) << r.reason;
     err.push_back(riemann_l1_rho(c, r.final));
   }
@@ -103,7 +102,7 @@ TEST(GridEuler, PeriodicBoxConservesMassMomentumAndEnergy) {
   // number. What is left is round-off: ~eps per cell update, a random walk over the steps,
   // far below 1e-13 of the totals after 1000 steps.
   for (int dim : {1, 2}) {
-    for (Method m : kMethods) {
+    for (std::string m : kMethods) {
       RunConfig c = riemann_config(m, "hllc", "vanleer", dim == 1 ? 100 : 24);
       c.scene.dimension = dim;
       c.scene.t_end = 1000.0;  // long enough for max_steps to stop the run
@@ -128,32 +127,32 @@ TEST(GridEuler, PeriodicBoxConservesMassMomentumAndEnergy) {
       };
       RunConfig c0 = c;
       c0.scene.t_end = 0;
-      const auto before = totals(run(c0).final);
-      const RunResult r = run(c);
+      const auto before = totals(Family::run(c0).final);
+      const RunResult r = Family::run(c);
       ASSERT_EQ(r.steps, 1000) << r.reason;
       ASSERT_EQ(r.status, Status::failed);  // stopped by max_steps, state intact
       const auto after = totals(r.final);
       for (std::size_t k = 0; k < 4; ++k)
         EXPECT_NEAR(after[k], before[k], 1e-13 * std::abs(before[k]))
-            << name_of(method_names, m) << " dim " << dim << " component " << k;
+            << m << " dim " << dim << " component " << k;
     }
   }
 }
 
 /// The 2D run of Sod along `axis` in a box long along that axis.
-RunResult sod_2d(Method m, int axis) {
+RunResult sod_2d(std::string m, int axis) {
   RunConfig c = riemann_config(m, "hllc", "vanleer", axis == 0 ? 100 : 4);
   c.scene.dimension = 2;
   c.scene.box =
       axis == 0 ? std::array<double, 3>{1.0, 0.04, 1} : std::array<double, 3>{0.04, 1.0, 1};
   std::get<RiemannIC>(c.scene.initial).axis = axis;
-  const RunResult r = run(c);
+  const RunResult r = Family::run(c);
   EXPECT_EQ(r.status, Status::ok) << r.reason;
   return r;
 }
 
 TEST(GridEuler, SodAlongXAndAlongYGiveTheSameProfile) {
-  for (Method m : kMethods) {
+  for (std::string m : kMethods) {
     const RunResult x = sod_2d(m, 0), y = sod_2d(m, 1);
     ASSERT_EQ(x.final.grid_shape[0], 100);
     ASSERT_EQ(y.final.grid_shape[1], 100);
@@ -163,8 +162,7 @@ TEST(GridEuler, SodAlongXAndAlongYGiveTheSameProfile) {
         const std::size_t ix = static_cast<std::size_t>(j * 100 + i);  // cell (i, j), x long
         const std::size_t iy = static_cast<std::size_t>(i * 4 + j);    // cell (j, i), y long
         // The same arithmetic on swapped components: equal to round-off (in fact exactly).
-        EXPECT_NEAR(x.final.densities[ix], y.final.densities[iy], 1e-14)
-            << name_of(method_names, m);
+        EXPECT_NEAR(x.final.densities[ix], y.final.densities[iy], 1e-14) << m;
         EXPECT_NEAR(x.final.pressures[ix], y.final.pressures[iy], 1e-14);
         EXPECT_NEAR(x.final.velocities[ix][0], y.final.velocities[iy][1], 1e-14);
         EXPECT_EQ(x.final.velocities[ix][1], 0.0);
@@ -177,14 +175,14 @@ TEST(GridEuler, CircularExplosionIsSymmetric) {
   // roles of the x and y sweeps, so it holds up to the splitting error, which is part of the
   // discretisation error: the asymmetry must be well below the change between resolutions.
   const auto explosion = [](int n) {
-    RunConfig c = riemann_config(Method::grid_muscl, "hllc", "vanleer", n, {1.0, {0, 0, 0}, 1.0},
+    RunConfig c = riemann_config("grid-muscl", "hllc", "vanleer", n, {1.0, {0, 0, 0}, 1.0},
                                  {0.125, {0, 0, 0}, 0.1}, 0.2);
     c.scene.dimension = 2;
     c.scene.box = {1, 1, 1};
     auto& ic = std::get<RiemannIC>(c.scene.initial);
     ic.circular = true;
     ic.radius = 0.2;
-    const RunResult r = run(c);
+    const RunResult r = Family::run(c);
     EXPECT_EQ(r.status, Status::ok) << r.reason;
     return r.final.densities;
   };
@@ -215,12 +213,12 @@ TEST(GridEuler, CircularExplosionIsSymmetric) {
 
 TEST(GridEuler, SodAlongXAndAlongZAgreeIn3D) {
   const auto sod_3d = [](int axis) {
-    RunConfig c = riemann_config(Method::grid_muscl, "hllc", "mc", axis == 0 ? 50 : 3);
+    RunConfig c = riemann_config("grid-muscl", "hllc", "mc", axis == 0 ? 50 : 3);
     c.scene.dimension = 3;
     c.scene.box = {0.06, 0.06, 0.06};
     c.scene.box[static_cast<std::size_t>(axis)] = 1.0;
     std::get<RiemannIC>(c.scene.initial).axis = axis;
-    const RunResult r = run(c);
+    const RunResult r = Family::run(c);
     EXPECT_EQ(r.status, Status::ok) << r.reason;
     return r;
   };
@@ -229,7 +227,7 @@ TEST(GridEuler, SodAlongXAndAlongZAgreeIn3D) {
   for (int i = 0; i < 50; ++i)
     EXPECT_NEAR(x.final.densities[static_cast<std::size_t>(i)],
                 z.final.densities[static_cast<std::size_t>(i * 9)], 1e-14);
-  EXPECT_LT(riemann_l1_rho(riemann_config(Method::grid_muscl, "hllc", "mc", 50),
+  EXPECT_LT(riemann_l1_rho(riemann_config("grid-muscl", "hllc", "mc", 50),
                            [&] {
                              Snapshot s = x.final;  // first x line as a 1D profile
                              s.coordinates.resize(50);
@@ -241,10 +239,10 @@ TEST(GridEuler, SodAlongXAndAlongZAgreeIn3D) {
 
 TEST(GridEuler, ReflectiveWallsKeepMassAndReverseTheFlow) {
   // Gas moving right into a wall: mass stays in the box and the wall shock moves left.
-  RunConfig c = riemann_config(Method::grid_muscl, "exact", "minmod", 200, {1, {1, 0, 0}, 1},
+  RunConfig c = riemann_config("grid-muscl", "exact", "minmod", 200, {1, {1, 0, 0}, 1},
                                {1, {1, 0, 0}, 1}, 0.3);
   c.scene.boundary[0] = {Boundary::reflective, Boundary::reflective};
-  const RunResult r = run(c);
+  const RunResult r = Family::run(c);
   ASSERT_EQ(r.status, Status::ok) << r.reason;
   double mass = 0;
   for (double m : r.final.masses) mass += m;
@@ -258,7 +256,7 @@ TEST(GridEuler, ReflectiveWallsKeepMassAndReverseTheFlow) {
 
 TEST(GridEuler, ConstantAccelerationOfAUniformGasIsExactForBothIntegrators) {
   for (Integrator integ : {Integrator::rk2, Integrator::rk4}) {
-    RunConfig c = riemann_config(Method::grid_muscl, "hllc", "vanleer", 32);
+    RunConfig c = riemann_config("grid-muscl", "hllc", "vanleer", 32);
     c.scene.dimension = 2;
     c.scene.t_end = 0.5;
     for (auto& axis : c.scene.boundary) axis = {Boundary::periodic, Boundary::periodic};
@@ -266,7 +264,7 @@ TEST(GridEuler, ConstantAccelerationOfAUniformGasIsExactForBothIntegrators) {
     c.scene.sources.type = SourceType::constant;
     c.scene.sources.acceleration = {0.4, -1.0, 0};
     c.scene.sources.integrator = integ;
-    const RunResult r = run(c);
+    const RunResult r = Family::run(c);
     ASSERT_EQ(r.status, Status::ok) << r.reason;
     for (std::size_t i = 0; i < r.final.size(); ++i) {
       // Uniform gas: fluxes cancel exactly, and the source integration of a constant
@@ -280,13 +278,13 @@ TEST(GridEuler, ConstantAccelerationOfAUniformGasIsExactForBothIntegrators) {
 }
 
 TEST(GridEuler, RadialSourcePushesGasOutwards) {
-  RunConfig c = riemann_config(Method::grid_godunov, "hllc", "none", 20);
+  RunConfig c = riemann_config("grid-godunov", "hllc", "none", 20);
   c.scene.dimension = 2;
   c.scene.t_end = 0.05;
   c.scene.initial = UniformIC{{1.0, {0, 0, 0}, 1.0}};
   c.scene.sources.type = SourceType::radial;
   c.scene.sources.radial = 2.0;
-  const RunResult r = run(c);
+  const RunResult r = Family::run(c);
   ASSERT_EQ(r.status, Status::ok) << r.reason;
   for (std::size_t i = 0; i < r.final.size(); ++i) {
     const double dx = r.final.coordinates[i][0] - 0.5, dy = r.final.coordinates[i][1] - 0.5;
@@ -295,8 +293,8 @@ TEST(GridEuler, RadialSourcePushesGasOutwards) {
 }
 
 TEST(GridEuler, EndsExactlyAtTEnd) {
-  const RunResult r = run(riemann_config(Method::grid_waf, "hllc", "superbee", 77,
-                                         {1.0, {0, 0, 0}, 1.0}, {0.125, {0, 0, 0}, 0.1}, 0.1234));
+  const RunResult r = Family::run(riemann_config(
+      "grid-waf", "hllc", "superbee", 77, {1.0, {0, 0, 0}, 1.0}, {0.125, {0, 0, 0}, 0.1}, 0.1234));
   EXPECT_EQ(r.status, Status::ok) << r.reason;
   EXPECT_EQ(r.final.time, 0.1234);
   EXPECT_EQ(r.element_steps, r.steps * 77);
@@ -304,9 +302,9 @@ TEST(GridEuler, EndsExactlyAtTEnd) {
 
 TEST(GridEuler, UnphysicalStateEndsTheRunAsUnstableWithWhereAndWhen) {
   // Unlimited MUSCL on a pressure jump of 10^10 overshoots to negative pressure.
-  const RunConfig c = riemann_config(Method::grid_muscl, "hllc", "none", 100, {1, {0, 0, 0}, 1e4},
+  const RunConfig c = riemann_config("grid-muscl", "hllc", "none", 100, {1, {0, 0, 0}, 1e4},
                                      {1, {0, 0, 0}, 1e-6}, 0.01);
-  const RunResult r = run(c);
+  const RunResult r = Family::run(c);
   ASSERT_EQ(r.status, Status::unstable);
   EXPECT_NE(r.reason.find("cell"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("step"), std::string::npos) << r.reason;
@@ -315,22 +313,22 @@ TEST(GridEuler, UnphysicalStateEndsTheRunAsUnstableWithWhereAndWhen) {
 }
 
 TEST(GridEuler, LimitsEndTheRunAsFailed) {
-  RunConfig c = riemann_config(Method::grid_godunov, "hllc", "none", 100);
+  RunConfig c = riemann_config("grid-godunov", "hllc", "none", 100);
   c.limits.max_steps = 3;
-  RunResult r = run(c);
+  RunResult r = Family::run(c);
   EXPECT_EQ(r.status, Status::failed);
   EXPECT_EQ(r.steps, 3);
   EXPECT_NE(r.reason.find("max_steps"), std::string::npos) << r.reason;
   c.limits.max_steps = 1000;
   c.limits.wall_seconds = -1;
-  r = run(c);
+  r = Family::run(c);
   EXPECT_EQ(r.status, Status::failed);
   EXPECT_NE(r.reason.find("wall_seconds"), std::string::npos) << r.reason;
 }
 
 void expect_error_naming(const RunConfig& c, const std::string& key) {
   try {
-    (void)run(c);
+    (void)Family::run(c);
     ADD_FAILURE() << "no error for " << key;
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
@@ -338,7 +336,7 @@ void expect_error_naming(const RunConfig& c, const std::string& key) {
 }
 
 TEST(GridEuler, BadInputNamesTheKey) {
-  RunConfig c = riemann_config(Method::grid_muscl, "hllc", "mc", 100);
+  RunConfig c = riemann_config("grid-muscl", "hllc", "mc", 100);
   for (double cfl : {0.0, -0.5, 1.01, std::numeric_limits<double>::quiet_NaN()}) {
     RunConfig bad = c;
     bad.choice.cfl = cfl;
@@ -354,10 +352,10 @@ TEST(GridEuler, BadInputNamesTheKey) {
   bad.choice.resolution = 1;
   expect_error_naming(bad, "resolution");
   bad = c;
-  bad.choice.method = Method::sph;
+  bad.choice.method = "sph";
   expect_error_naming(bad, "sph");
   bad = c;
-  bad.choice.method = Method::advection_waf;
+  bad.choice.method = "advection-waf";
   expect_error_naming(bad, "initial.type");
 }
 

@@ -7,7 +7,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -23,6 +22,7 @@
 #include "solver/grid/euler.hpp"
 #include "solver/grid/sweep.hpp"
 #include "solver/ic/initial_state.hpp"
+#include "solver/kernels/registry.hpp"
 #include "solver/loop.hpp"
 #include "solver/sources/sources.hpp"
 
@@ -93,7 +93,7 @@ Conserved<Dim> initial_state(const Euler<Dim>& sys, const Scene& scene,
   return sys.gas.to_conserved(w);
 }
 double initial_state(const Advection&, const Scene& scene, const std::array<double, 3>& x, double) {
-  return ic::advection_value(std::get<AdvectionIC>(scene.initial), x[0], scene.box[0]);
+  return std::get<AdvectionIC>(scene.initial).value_at(x[0], scene.box[0]);
 }
 
 /// Raises speed[d] to the signal speed |v_d| + a of state u along each axis d; sets `why` if
@@ -169,73 +169,43 @@ class Simulation {
     for (Worker& w : workers_) w.fluxes = make_fluxes();
   }
 
-  RunResult run() {
-    RunResult result;
-    const auto start = std::chrono::steady_clock::now();
-    double t = 0, first_dt = 0;
-    long step = 0;
-    std::size_t observed = 0;
-    try {
-      observe_outputs(config_, t, observed, [&] { return snapshot(t); });
-      while (t < scene_.t_end) {
-        if (step >= config_.limits.max_steps) {
-          fail(result, Status::failed,
-               "max_steps " + std::to_string(config_.limits.max_steps) + " reached", step, t);
-          break;
-        }
-        const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
-        if (wall.count() > config_.limits.wall_seconds) {
-          fail(result, Status::failed,
-               "wall_seconds " + std::to_string(config_.limits.wall_seconds) + " exceeded", step,
-               t);
-          break;
-        }
-        const double dt_cfl = cfl_step(step, t);
-        if (step == 0) first_dt = dt_cfl;
-        if (dt_cfl < config_.limits.min_dt_fraction * first_dt) {
-          std::ostringstream why;
-          why.precision(6);
-          why << "time step collapsed to " << dt_cfl << " (first step " << first_dt << ")";
-          fail(result, Status::unstable, why.str(), step, t);
-          break;
-        }
-        const double stop = next_stop(scene_, t);
-        const bool last = dt_cfl >= stop - t;
-        const double dt = last ? stop - t : dt_cfl;
-        sources::strang_split(
-            field_, t, dt,
-            [&](double ts, double h) { apply_sources(system_, field_, mesh_, ts, h, cells_); },
-            [&](double, double h) { hydro_step(h, step, t); });
-        t = last ? stop : t + dt;
-        ++step;
-        observe_outputs(config_, t, observed, [&] { return snapshot(t); });
-      }
-      if (result.status == Status::ok) check_all(step, t);
-    } catch (const NumericalFailure& e) {
-      result.status = Status::unstable;
-      result.reason = e.what();
+  RunResult run() { return run_loop(config_, *this, config_.choice.method); }
+
+  // The phases of the shared loop (solver/loop.hpp).
+  void start() const {}
+  double time_step() const { return cfl_step(); }
+  void step(double t, double dt) {
+    sources::strang_split(
+        field_, t, dt,
+        [&](double ts, double h) { apply_sources(system_, field_, mesh_, ts, h, cells_); },
+        [&](double, double h) { hydro_step(h); });
+  }
+  /// Every cell of the final state is physical (the time step checks them before each step).
+  void check_final() const { (void)cfl_step(); }
+  long size() const { return mesh_.cells; }
+  Snapshot snapshot(double t) const {
+    Snapshot s;
+    s.dimension = mesh_.dim;
+    s.time = t;
+    s.box = scene_.box;
+    double volume = 1;
+    for (int d = 0; d < mesh_.dim; ++d) {
+      volume *= mesh_.dx[d];
+      s.grid_shape[d] = mesh_.shape[d];
     }
-    result.steps = step;
-    result.element_steps = step * mesh_.cells;
-    result.final = snapshot(t);
-    return result;
+    const double h = *std::max_element(mesh_.dx.begin(), mesh_.dx.begin() + mesh_.dim);
+    for (long c = 0; c < mesh_.cells; ++c) {
+      s.coordinates.push_back(mesh_.centre(c));
+      s.ids.push_back(c);
+      s.smoothing_lengths.push_back(h);
+      store(system_, cells_[static_cast<std::size_t>(c)], volume, s);
+    }
+    return s;
   }
 
  private:
-  void fail(RunResult& result, Status status, const std::string& what, long step, double t) const {
-    std::ostringstream out;
-    out.precision(6);
-    out << what << " at step " << step << ", t = " << t;
-    result.status = status;
-    result.reason = out.str();
-  }
-
-  [[noreturn]] void unstable(const std::string& what, long cell, long step, double t) const {
-    std::ostringstream out;
-    out.precision(6);
-    out << name_of(method_names, config_.choice.method) << ": " << what << " at "
-        << mesh_.describe(cell) << ", step " << step << ", t = " << t;
-    throw NumericalFailure(out.str());
+  [[noreturn]] void unstable(const std::string& what, long cell) const {
+    throw NumericalFailure(what + " at " + mesh_.describe(cell));
   }
 
   /// The CFL step dt = C / max_cells,axes (|v_d| + a) / dx_d (Toro 2009, eq. 6.17), with the
@@ -243,12 +213,12 @@ class Simulation {
   /// per axis instead of one per cell). In more than one dimension each step is 2 D sweeps of
   /// dt / 2 (see hydro_step), so dt is twice that and every sweep runs at Courant number C.
   /// Checks every cell on the way.
-  double cfl_step(long step, double t) const {
+  double cfl_step() const {
     std::array<double, 3> speed{0, 0, 0};
     std::string why;
     for (long c = 0; c < mesh_.cells; ++c) {
       max_signal_speeds(system_, cells_[static_cast<std::size_t>(c)], speed, why);
-      if (!why.empty()) unstable(why, c, step, t);
+      if (!why.empty()) unstable(why, c);
     }
     double rate = 0;
     for (int d = 0; d < mesh_.dim; ++d) rate = std::max(rate, speed[d] / mesh_.dx[d]);
@@ -256,26 +226,24 @@ class Simulation {
     return (mesh_.dim > 1 ? 2 : 1) * config_.choice.cfl / rate;
   }
 
-  void check_all(long step, double t) const { (void)cfl_step(step, t); }
-
   /// The homogeneous step H(dt). 1D: one sweep. In D dimensions the Strang sequence
   /// H(dt) = F(dt/2) G(dt) F(dt/2) of seed eq. 60, with the middle operator applied as two
   /// sweeps of dt/2 (X Y Y X in 2D, X Y Z Z Y X in 3D): each sweep then runs at the same
   /// Courant number, and every axis sees the same sequence of sub-steps, so a problem along y
   /// evolves exactly as the same problem along x.
-  void hydro_step(double dt, long step, double t) {
+  void hydro_step(double dt) {
     if (mesh_.dim == 1) {
-      sweep_axis(0, dt, step, t);
+      sweep_axis(0, dt);
       return;
     }
-    for (int a = 0; a < mesh_.dim; ++a) sweep_axis(a, 0.5 * dt, step, t);
-    for (int a = mesh_.dim - 1; a >= 0; --a) sweep_axis(a, 0.5 * dt, step, t);
+    for (int a = 0; a < mesh_.dim; ++a) sweep_axis(a, 0.5 * dt);
+    for (int a = mesh_.dim - 1; a >= 0; --a) sweep_axis(a, 0.5 * dt);
   }
 
   /// Sweeps every line of cells along `axis`, in parallel over lines (each thread with its
   /// own line buffer and scheme scratch; lines are independent, so results do not depend on
   /// the number of threads).
-  void sweep_axis(int axis, double dt, long step, double t) {
+  void sweep_axis(int axis, double dt) {
     const int n = mesh_.shape[axis];
     const long lines = mesh_.cells / n;
     // The two other axes, in increasing order, enumerate the lines.
@@ -312,29 +280,8 @@ class Simulation {
       const long base =
           (l % mesh_.shape[b]) * mesh_.stride[b] + (l / mesh_.shape[b]) * mesh_.stride[c];
       const int i = std::clamp(e.cell, 0, n - 1);
-      unstable(e.what + " in the sweep along axis " + std::to_string(axis), base + i * stride, step,
-               t);
+      unstable(e.what + " in the sweep along axis " + std::to_string(axis), base + i * stride);
     }
-  }
-
-  Snapshot snapshot(double t) const {
-    Snapshot s;
-    s.dimension = mesh_.dim;
-    s.time = t;
-    s.box = scene_.box;
-    double volume = 1;
-    for (int d = 0; d < mesh_.dim; ++d) {
-      volume *= mesh_.dx[d];
-      s.grid_shape[d] = mesh_.shape[d];
-    }
-    const double h = *std::max_element(mesh_.dx.begin(), mesh_.dx.begin() + mesh_.dim);
-    for (long c = 0; c < mesh_.cells; ++c) {
-      s.coordinates.push_back(mesh_.centre(c));
-      s.ids.push_back(c);
-      s.smoothing_lengths.push_back(h);
-      store(system_, cells_[static_cast<std::size_t>(c)], volume, s);
-    }
-    return s;
   }
 
   const RunConfig& config_;
@@ -375,94 +322,58 @@ RunResult run_euler(const RunConfig& config) {
   const IdealGas gas{config.scene.gamma};
   const MethodChoice& m = config.choice;
   const Euler<Dim> system{gas};
-  switch (m.method) {
-    case Method::grid_godunov:
-      return riemann::with_solver(m.riemann, [&]<class R>() {
-        return simulate(config, system, GodunovScheme<Dim, R>{gas, {}});
-      });
-    case Method::grid_muscl:
-      return with_solver_and_limiter(m, [&]<class R, class L>() {
-        return simulate(config, system, MusclScheme<Dim, R, L>{gas, {}, {}, {}});
-      });
-    case Method::grid_waf:
-      return with_solver_and_limiter(m, [&]<class R, class L>() {
-        return simulate(config, system, WafScheme<Dim, R, L>{gas, {}, {}});
-      });
-    default:
-      break;
-  }
-  throw Error("grid: method '" + std::string(name_of(method_names, m.method)) +
-              "' is not a grid method");
+  if (m.method == "grid-godunov")
+    return riemann::with_solver(m.riemann, [&]<class R>() {
+      return simulate(config, system, GodunovScheme<Dim, R>{gas, {}});
+    });
+  if (m.method == "grid-muscl")
+    return with_solver_and_limiter(m, [&]<class R, class L>() {
+      return simulate(config, system, MusclScheme<Dim, R, L>{gas, {}, {}, {}});
+    });
+  return with_solver_and_limiter(m, [&]<class R, class L>() {  // grid-waf
+    return simulate(config, system, WafScheme<Dim, R, L>{gas, {}, {}});
+  });
 }
 
 RunResult run_advection(const RunConfig& config) {
   const double a = std::get<AdvectionIC>(config.scene.initial).velocity;
   const Advection system{a};
-  switch (config.choice.method) {
-    case Method::advection_pwconst:
-      return simulate(config, system, PwconstScheme{a});
-    case Method::advection_pwlin:
-      return reconstruction::with_limiter(config.choice.limiter, [&]<class L>() {
-        return simulate(config, system, PwlinScheme<L>{a});
-      });
-    case Method::advection_waf:
-      return reconstruction::with_limiter(config.choice.limiter, [&]<class L>() {
-        return simulate(config, system, WafAdvectionScheme<L>{a});
-      });
-    default:
-      break;
-  }
-  throw Error("grid: not an advection method");
-}
-
-bool is_advection(Method m) {
-  return m == Method::advection_pwconst || m == Method::advection_pwlin ||
-         m == Method::advection_waf;
+  const std::string& method = config.choice.method;
+  if (method == "advection-pwconst") return simulate(config, system, PwconstScheme{a});
+  return reconstruction::with_limiter(config.choice.limiter, [&]<class L>() {
+    if (method == "advection-pwlin") return simulate(config, system, PwlinScheme<L>{a});
+    return simulate(config, system, WafAdvectionScheme<L>{a});  // advection-waf
+  });
 }
 
 void validate(const RunConfig& config) {
+  check_family_method<Family>(config.choice);
   const Scene& s = config.scene;
   const MethodChoice& m = config.choice;
-  const std::string method(name_of(method_names, m.method));
   if (!(m.cfl > 0 && m.cfl <= 1))
     throw Error("grid: cfl must lie in (0, 1], got " + std::to_string(m.cfl));
   if (m.resolution < 2)
     throw Error("grid: resolution must be at least 2 cells, got " + std::to_string(m.resolution));
-  if (s.dimension < 1 || s.dimension > 3)
-    throw Error("grid: dimension must be 1, 2 or 3, got " + std::to_string(s.dimension));
-  if (!(s.t_end >= 0) || !std::isfinite(s.t_end))
-    throw Error("grid: t_end must be finite and non-negative, got " + std::to_string(s.t_end));
-  for (int d = 0; d < s.dimension; ++d)
-    if (!(s.box[d] > 0) || !std::isfinite(s.box[d]))
-      throw Error("grid: box[" + std::to_string(d) + "] must be positive");
-  const bool advection = is_advection(m.method);
-  const bool scalar_ic = std::holds_alternative<AdvectionIC>(s.initial);
-  if (advection != scalar_ic)
-    throw Error("grid: method '" + method + "' needs " +
+  validate(s);
+  const bool advection = method_info(m.method).equations == Equations::advection;
+  if (advection != (equations_of(s.initial) == Equations::advection))
+    throw Error("grid: method '" + m.method + "' needs " +
                 (advection ? "an advection initial.type" : "a gas initial.type"));
   if (advection && s.dimension != 1)
-    throw Error("grid: method '" + method + "' solves 1D advection; dimension is " +
+    throw Error("grid: method '" + m.method + "' solves 1D advection; dimension is " +
                 std::to_string(s.dimension));
   if (advection && s.sources.type != SourceType::none)
-    throw Error("grid: sources.type must be none for method '" + method + "'");
-  if (!advection && !(s.gamma > 1))
-    throw Error("grid: gamma must be > 1, got " + std::to_string(s.gamma));
-  ic::validate(s);
+    throw Error("grid: sources.type must be none for method '" + m.method + "'");
 }
 
 }  // namespace
 
-RunResult run(const RunConfig& config) {
+RunResult Family::run(const RunConfig& config) {
   validate(config);
-  if (is_advection(config.choice.method)) return run_advection(config);
-  switch (config.scene.dimension) {
-    case 1:
-      return run_euler<1>(config);
-    case 2:
-      return run_euler<2>(config);
-    default:
-      return run_euler<3>(config);
-  }
+  if (method_info(config.choice.method).equations == Equations::advection)
+    return run_advection(config);
+  return kernels::with_dimension(config.scene.dimension,
+                                 [&]<int D>() { return run_euler<D>(config); });
 }
 
 }  // namespace hydro::grid

@@ -1,12 +1,33 @@
 #pragma once
-// Finite-volume baselines on a uniform grid: the Euler solvers grid-godunov, grid-waf,
-// grid-muscl and the linear advection solvers advection-pwconst, -pwlin, -waf.
+// The grid family: finite-volume baselines on a uniform grid, the Euler solvers grid-godunov,
+// grid-waf, grid-muscl and the linear advection solvers advection-pwconst, -pwlin, -waf.
+#include <array>
+#include <string_view>
+
+#include "solver/family.hpp"
 #include "solver/run_config.hpp"
 
 namespace hydro::grid {
 
-/// Runs one grid simulation of `config` (its method must be a grid or advection method) to
-/// scene.t_end. Numerical failures end the run with status unstable and a reason.
-RunResult run(const RunConfig& config);
+struct Family {
+  static constexpr std::string_view name = "grid";
+  static constexpr std::string_view description =
+      "finite-volume baselines on a uniform grid, dimensionally split";
+  static constexpr std::array<MethodInfo, 6> methods{
+      {{"grid-godunov", name, "Godunov's first-order upwind scheme", {.riemann = true}},
+       {"grid-waf", name, "Toro's weighted average flux", {.riemann = true, .limiter = true}},
+       {"grid-muscl", name, "MUSCL-Hancock", {.riemann = true, .limiter = true}},
+       {"advection-pwconst", name, "upwind advection", {}, Equations::advection},
+       {"advection-pwlin",
+        name,
+        "piecewise-linear advection",
+        {.limiter = true},
+        Equations::advection},
+       {"advection-waf", name, "WAF advection", {.limiter = true}, Equations::advection}}};
+  using Options = NoOptions;
+  /// Runs one grid simulation of `config` to scene.t_end. Numerical failures end the run
+  /// with status unstable and a reason.
+  static RunResult run(const RunConfig& config);
+};
 
 }  // namespace hydro::grid

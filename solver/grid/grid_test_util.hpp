@@ -10,7 +10,7 @@
 namespace hydro::grid::testing {
 
 /// A 1D Riemann problem in [0, 1] with the discontinuity at 0.5 (Sod 1978 by default).
-inline RunConfig riemann_config(Method method, std::string solver, std::string limiter,
+inline RunConfig riemann_config(std::string method, std::string solver, std::string limiter,
                                 int resolution, GasState left = {1.0, {0, 0, 0}, 1.0},
                                 GasState right = {0.125, {0, 0, 0}, 0.1}, double t_end = 0.2) {
   RunConfig c;

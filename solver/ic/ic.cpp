@@ -239,29 +239,6 @@ Snapshot arranged(const Scene& scene, int resolution, const GasState& state) {
 
 namespace {
 
-/// The cumulative mass of the McNally et al. (2012) layer profile (mcnally_layer in
-/// initial_state.cpp) over [0, y], y in [0, 1]: four exponential segments, each
-/// c + d exp(sigma (t - t0) / w), integrated in closed form.
-double mcnally_cumulative(double f1, double f2, double w, double y) {
-  const double fm = 0.5 * (f1 - f2);
-  struct Segment {
-    double a, b, c, d, sigma, t0;
-  };
-  const Segment segments[4] = {{0, 0.25, f1, -fm, 1, 0.25},
-                               {0.25, 0.5, f2, fm, -1, 0.25},
-                               {0.5, 0.75, f2, fm, 1, 0.75},
-                               {0.75, 1, f1, -fm, -1, 0.75}};
-  double sum = 0;
-  for (const Segment& g : segments) {
-    if (y <= g.a) break;
-    const double b = std::min(y, g.b);
-    sum += g.c * (b - g.a) +
-           g.d * w * g.sigma *
-               (std::exp(g.sigma * (b - g.t0) / w) - std::exp(g.sigma * (g.a - g.t0) / w));
-  }
-  return sum;
-}
-
 /// The x in [0, L] with profile.cumulative(x) = target: Newton steps kept inside a bracket
 /// that every evaluation narrows (bisection when a step leaves it), so it always converges;
 /// it stops when the step or the bracket reaches round-off of L.
@@ -282,46 +259,26 @@ double invert_cumulative(const AxisProfile& profile, double target, double L) {
   return x;
 }
 
-/// Width of the Sedov deposition for a run of mean particle spacing `spacing`.
-double sedov_width(const SedovIC& b, double spacing) {
-  return b.radius_cells > 0 ? b.radius_cells * spacing : b.radius;
-}
-
 }  // namespace
 
 std::optional<AxisProfile> axis_profile(const Scene& scene) {
-  // The density comes from gas_state_at (the one definition the grid also uses); only the
-  // integrals are written here, and ic_test checks each against its density.
-  auto density_along = [scene](int axis) {
-    return [scene, axis](double x) {
-      std::array<double, 3> point{0, 0, 0};
-      point[axis] = x;
-      return gas_state_at(scene, point).rho;
-    };
-  };
-  if (const auto* w = std::get_if<SoundWaveIC>(&scene.initial)) {
-    const double k = 2 * std::numbers::pi / w->wavelength;
-    const double rho0 = w->rho0, A = w->amplitude;
-    return AxisProfile{w->axis, density_along(w->axis),
-                       [=](double x) { return rho0 * (x + A / k * (1 - std::cos(k * x))); }};
-  }
-  if (const auto* k = std::get_if<KelvinHelmholtzIC>(&scene.initial)) {
-    const double L = scene.box[1], rho1 = k->rho1, rho2 = k->rho2, width = k->width;
-    return AxisProfile{1, density_along(1),
-                       [=](double y) { return L * mcnally_cumulative(rho1, rho2, width, y / L); }};
-  }
-  if (const auto* h = std::get_if<HydrostaticIC>(&scene.initial)) {
-    // rho = rho0 exp(-d / H); G is an antiderivative of exp(-d(t) / H), continuous at y0.
-    const double H = h->p0 / (h->rho0 * h->g), y0 = h->y0, rho0 = h->rho0;
-    const bool mirrored = h->mirrored;
-    auto G = [=](double t) {
-      if (mirrored && t < y0) return H * std::exp((t - y0) / H);
-      return (mirrored ? 2 * H : 0) - H * std::exp(-(t - y0) / H);
-    };
-    return AxisProfile{h->axis, density_along(h->axis),
-                       [=](double x) { return rho0 * (G(x) - G(0)); }};
-  }
-  return std::nullopt;
+  return std::visit(
+      [&](const auto& ic) -> std::optional<AxisProfile> {
+        if constexpr (requires { ic.mass_profile(scene); }) {
+          const MassProfile m = ic.mass_profile(scene);
+          const int axis = m.axis;
+          // The density of the state (the one definition the grid also uses).
+          auto density = [scene, axis](double x) {
+            Point point{0, 0, 0};
+            point[static_cast<std::size_t>(axis)] = x;
+            return gas_state_at(scene, point).rho;
+          };
+          return AxisProfile{axis, density, m.cumulative};
+        } else {
+          return std::nullopt;
+        }
+      },
+      scene.initial);
 }
 
 void map_to_profile(Snapshot& s, const AxisProfile& profile) {
@@ -334,43 +291,17 @@ void map_to_profile(Snapshot& s, const AxisProfile& profile) {
   }
 }
 
-double sedov_box_energy(const Scene& scene, double spacing) {
-  const auto& b = std::get<SedovIC>(scene.initial);
-  const double w = sedov_width(b, spacing);
-  double share = 1;
-  for (int d = 0; d < scene.dimension; ++d)
-    share *= 0.5 * (std::erf((scene.box[d] - b.centre[d]) / (std::numbers::sqrt2 * w)) +
-                    std::erf(b.centre[d] / (std::numbers::sqrt2 * w)));
-  return (scene.dimension == 1 ? 2 : 1) * b.energy * share;
-}
-
 double mean_spacing(const Snapshot& s) {
   double volume = 1;
   for (int d = 0; d < s.dimension; ++d) volume *= s.box[d];
   return std::pow(volume / static_cast<double>(s.size()), 1.0 / s.dimension);
 }
 
-Snapshot from_scene(const Scene& scene, int resolution) {
-  validate(scene);
-  const std::string arrangement(name_of(arrangement_names, scene.arrangement));
-  if (const auto* r = std::get_if<RiemannIC>(&scene.initial)) {
-    if (scene.arrangement != Arrangement::cubic)
-      throw Error("initial.arrangement: '" + arrangement +
-                  "' cannot represent a riemann scene (its equal-mass generator places a cubic "
-                  "lattice per state): use cubic");
-    return riemann(scene.dimension, scene.box, *r, resolution, scene.gamma);
-  }
-  if (std::holds_alternative<AdvectionIC>(scene.initial))
-    throw Error("initial condition: advection is a grid-only scene (no particles)");
-  if (const auto* w = std::get_if<PiecewiseIC>(&scene.initial))
-    for (const GasState& state : w->states)
-      if (state.rho != w->states.front().rho)
-        throw Error(
-            "initial.states: particles of a piecewise scene sample one density (the "
-            "slabs' densities differ; use riemann for two states of equal-mass "
-            "particles)");
+namespace {
 
-  // The uniform arrangement of the mean density, then the map along the profile's axis.
+/// The scene's arrangement of its mean density, mapped along its profile's axis, each
+/// particle given the scene's state at its position.
+Snapshot arranged_states(const Scene& scene, int resolution) {
   const std::optional<AxisProfile> profile = axis_profile(scene);
   GasState mean = gas_state_at(scene, {0, 0, 0}, scene.box[0] / resolution);
   if (profile) {
@@ -380,7 +311,6 @@ Snapshot from_scene(const Scene& scene, int resolution) {
   mean.p = 1;  // the arrangement needs the density only; the states are set below
   Snapshot s = arranged(scene, resolution, mean);
   if (profile) map_to_profile(s, *profile);
-
   const double spacing = mean_spacing(s);
   const double g1 = scene.gamma - 1;
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -390,28 +320,64 @@ Snapshot from_scene(const Scene& scene, int resolution) {
     s.pressures[i] = state.p;
     s.internal_energies[i] = state.p / (g1 * state.rho);
   }
-
-  if (const auto* b = std::get_if<SedovIC>(&scene.initial)) {
-    // The particle sum sum_i m_i (u_i - u0) is a quadrature of the Gaussian: on a lattice it
-    // is the midpoint rule, off by 2 exp(-2 pi^2 w^2 / s^2) (negligible for w >= 1.5 s but
-    // O(1) for a fixed radius narrower than a coarse spacing), and on a random arrangement a
-    // Monte Carlo sum with an O(1) error from the few particles inside the width. Rescaling
-    // the excess pressure makes the particles carry the blast's energy exactly, so the
-    // Sedov solution they converge to is the one of the reference's E.
-    double excess = 0;
-    for (std::size_t i = 0; i < s.size(); ++i)
-      excess += s.masses[i] * (s.pressures[i] - b->p0) / (g1 * b->rho0);
-    if (!(excess > 0))
-      throw Error(std::string("initial.") + (b->radius_cells > 0 ? "radius_cells" : "radius") +
-                  ": the Gaussian deposition reaches no particle (width far below the spacing)");
-    const double scale = sedov_box_energy(scene, spacing) / excess;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      s.pressures[i] = b->p0 + scale * (s.pressures[i] - b->p0);
-      s.internal_energies[i] = s.pressures[i] / (g1 * b->rho0);
-    }
-  }
   return s;
 }
+
+}  // namespace
+
+Snapshot from_scene(const Scene& scene, int resolution) {
+  validate(scene);
+  return std::visit(
+      [&]<class T>(const T& ic) {
+        if constexpr (!requires { ic.state_at(scene, Point{}, 0.0); }) {
+          throw Error(std::string("initial condition: ") + std::string(T::name) +
+                      " is a grid-only scene (no particles)");
+          return Snapshot{};
+        } else if constexpr (requires { ic.particles(scene, resolution); }) {
+          // Scene::keys allows only the cubic arrangement for these.
+          return ic.particles(scene, resolution);
+        } else {
+          if constexpr (requires { ic.check_particles(scene); }) ic.check_particles(scene);
+          Snapshot s = arranged_states(scene, resolution);
+          if constexpr (requires { ic.finish_particles(scene, s); }) ic.finish_particles(scene, s);
+          return s;
+        }
+      },
+      scene.initial);
+}
+
+}  // namespace hydro::ic
+
+namespace hydro {
+
+Snapshot RiemannIC::particles(const Setting& s, int resolution) const {
+  return ic::riemann(s.dimension, s.box, *this, resolution, s.gamma);
+}
+
+void SedovIC::finish_particles(const Setting& setting, Snapshot& s) const {
+  // The particle sum sum_i m_i (u_i - u0) is a quadrature of the Gaussian: on a lattice it
+  // is the midpoint rule, off by 2 exp(-2 pi^2 w^2 / s^2) (negligible for w >= 1.5 s but
+  // O(1) for a fixed radius narrower than a coarse spacing), and on a random arrangement a
+  // Monte Carlo sum with an O(1) error from the few particles inside the width. Rescaling
+  // the excess pressure makes the particles carry the blast's energy exactly, so the
+  // Sedov solution they converge to is the one of the reference's E.
+  const double g1 = setting.gamma - 1;
+  double excess = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    excess += s.masses[i] * (s.pressures[i] - p0) / (g1 * rho0);
+  if (!(excess > 0))
+    throw Error(std::string("initial.") + (radius_cells > 0 ? "radius_cells" : "radius") +
+                ": the Gaussian deposition reaches no particle (width far below the spacing)");
+  const double scale = box_energy(setting, ic::mean_spacing(s)) / excess;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.pressures[i] = p0 + scale * (s.pressures[i] - p0);
+    s.internal_energies[i] = s.pressures[i] / (g1 * rho0);
+  }
+}
+
+}  // namespace hydro
+
+namespace hydro::ic {
 
 Snapshot read_ascii_ic(const std::filesystem::path& path) {
   std::ifstream in(path);
@@ -488,29 +454,5 @@ Snapshot read_ascii_ic(const std::filesystem::path& path) {
   }
   return s;
 }
-
-template <int Dim>
-particles::Particles<Dim> to_particles(const Snapshot& snapshot) {
-  if (snapshot.dimension != Dim)
-    throw Error("initial condition has dimension " + std::to_string(snapshot.dimension) +
-                ", the run " + std::to_string(Dim));
-  particles::Particles<Dim> p;
-  const std::size_t n = snapshot.size();
-  p.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < Dim; ++d) {
-      p.x[i][d] = snapshot.coordinates[i][d];
-      p.v[i][d] = snapshot.velocities[i][d];
-    }
-    p.m[i] = snapshot.masses[i];
-    p.h[i] = snapshot.smoothing_lengths.empty() ? 0.0 : snapshot.smoothing_lengths[i];
-    p.id[i] = snapshot.ids.empty() ? static_cast<long long>(i) : snapshot.ids[i];
-  }
-  return p;
-}
-
-template particles::Particles<1> to_particles<1>(const Snapshot&);
-template particles::Particles<2> to_particles<2>(const Snapshot&);
-template particles::Particles<3> to_particles<3>(const Snapshot&);
 
 }  // namespace hydro::ic

@@ -8,10 +8,9 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
-#include <functional>
 #include <optional>
 
-#include "solver/particles/particles.hpp"
+#include "solver/ic/profile.hpp"
 #include "solver/scene.hpp"
 #include "solver/snapshot.hpp"
 
@@ -51,18 +50,8 @@ Snapshot riemann(int dim, const std::array<double, 3>& box, const RiemannIC& pro
 /// whose total is state.rho times the box volume exactly.
 Snapshot arranged(const Scene& scene, int resolution, const GasState& state);
 
-/// A density profile along one axis of the box: density(x) = rho(x) > 0 for x in [0, L]
-/// (L the box along the axis) and its integral cumulative(x) = int_0^x rho, the mass per unit
-/// cross-section between the low face and x.
-struct AxisProfile {
-  int axis = 0;
-  std::function<double(double)> density;
-  std::function<double(double)> cumulative;
-};
-
-/// The profile of a scene whose density varies along one axis: sound-wave (its axis, any
-/// wavelength), kelvin-helmholtz (McNally et al. 2012 along y), hydrostatic (its axis,
-/// mirrored or not); nullopt for every other scene.
+/// The profile of a scene whose density varies along one axis (its mass_profile, the density
+/// from its state_at); nullopt for every other scene.
 std::optional<AxisProfile> axis_profile(const Scene& scene);
 
 /// The Lagrangian (mass-coordinate) map: moves each particle's coordinate X along
@@ -73,31 +62,20 @@ std::optional<AxisProfile> axis_profile(const Scene& scene);
 /// apart. Masses and other coordinates are unchanged.
 void map_to_profile(Snapshot& s, const AxisProfile& profile);
 
-/// The Sedov blast energy inside the box: E_dep (SedovIC) times the share of the Gaussian
-/// deposition that lies in the box, prod_d [erf((L_d - c_d) / (sqrt 2 w)) + erf(c_d / (sqrt 2
-/// w))] / 2, w the width for a run of mean particle spacing `spacing` (1/2^dim of E_dep with
-/// the centre in a corner).
-double sedov_box_energy(const Scene& scene, double spacing);
-
 /// The mean particle spacing (box volume / N)^(1/dim).
 double mean_spacing(const Snapshot& s);
 
-/// The particle IC of a scene: the scene's arrangement of its mean density, mapped along the
-/// profile's axis where the density varies along one axis (axis_profile), each particle then
-/// given the analytic state at its final position (ic::gas_state_at). Sedov's pressures above
-/// p0 are rescaled so that the particles carry sedov_box_energy exactly (see ic.cpp); Riemann
-/// problems use `riemann` (cubic only). Error for advection (grid only) and for an arrangement
-/// the scene does not support, naming the case key.
+/// The particle IC of a scene: the scene's own particles if it places them (riemann), else
+/// the scene's arrangement of its mean density, mapped along the profile's axis where the
+/// density varies along one axis (axis_profile), each particle then given the analytic state
+/// at its final position (ic::gas_state_at), and the scene's finish_particles (Sedov's
+/// energy). Error for advection (grid only) and for an arrangement the scene does not
+/// support, naming the case key.
 Snapshot from_scene(const Scene& scene, int resolution);
 
 /// Reads the seed C code's ASCII particle IC: lines `ndim = D` and `npart = N`, then one row
 /// per particle, `x m u p` in 1D, `x y m ux uy p` in 2D ('#' starts a comment). Error naming
 /// the file and line for a missing header, a bad row, or a truncated file.
 Snapshot read_ascii_ic(const std::filesystem::path& path);
-
-/// The particles of a snapshot in dimension Dim (positions, velocities, masses, smoothing
-/// lengths, ids); Error when the snapshot's dimension differs.
-template <int Dim>
-particles::Particles<Dim> to_particles(const Snapshot& snapshot);
 
 }  // namespace hydro::ic

@@ -12,6 +12,7 @@
 #include "solver/kernels/kernel_checks.hpp"
 #include "solver/kernels/kernels.hpp"
 #include "solver/particles/cell_grid.hpp"
+#include "solver/particles/simulation.hpp"
 #include "solver/particles/smoothing_length.hpp"
 
 namespace hydro::ic {
@@ -23,7 +24,8 @@ using kernels::CubicSpline;
 template <kernels::Kernel K>
 std::vector<double> sph_densities(const Snapshot& s, double eta, std::vector<double>* h_out) {
   constexpr int Dim = K::dimension;
-  auto p = to_particles<Dim>(s);
+  particles::Particles<Dim> p;
+  particles::load(p, s);
   particles::Domain<Dim> domain;
   for (int d = 0; d < Dim; ++d) {
     domain.box[d] = s.box[d];
@@ -317,7 +319,7 @@ TEST(SedovIc, ParticlesCarryTheBoxsBlastEnergyExactly) {
         double excess = 0;
         for (std::size_t i = 0; i < s.size(); ++i)
           excess += s.masses[i] * (s.internal_energies[i] - b.p0 / (0.4 * b.rho0));
-        const double expected = sedov_box_energy(scene, mean_spacing(s));
+        const double expected = b.box_energy(scene, mean_spacing(s));
         // The sum of N terms rounds to N eps relative.
         EXPECT_NEAR(excess, expected, 1e-13 * expected) << dim << " " << radius_cells;
         // Corner centre: the box holds 1/2^dim of E_dep (2E in 1D) up to the Gaussian tail

@@ -37,7 +37,7 @@ TEST(InitialState, PiecewiseSlabsTakeTheirStateAndBadSlabsAreErrors) {
   w.interfaces = {0.1, 0.9};
   w.states = {{1, {0, 0, 0}, 1000}, {1, {0, 0, 0}, 0.01}, {1, {0, 0, 0}, 100}};
   s.initial = w;
-  ic::validate(s);
+  validate(s);
   EXPECT_EQ(gas_state_at(s, {0.5, 0.05, 0}).p, 1000);
   EXPECT_EQ(gas_state_at(s, {0.5, 0.1, 0}).p, 0.01);  // an interface belongs to the high side
   EXPECT_EQ(gas_state_at(s, {0.0, 0.5, 0}).p, 0.01);
@@ -70,17 +70,17 @@ TEST(InitialState, AdvectionProfilesArePeriodicAndTranslate) {
   a.profile = AdvectionIC::Profile::gaussian;
   a.width = 0.05;
   a.velocity = 0.7;
-  EXPECT_DOUBLE_EQ(advection_value(a, 0.5, 1.0), 1.0);
+  EXPECT_DOUBLE_EQ(a.value_at(0.5, 1.0), 1.0);
   // After t the profile has moved by a t (mod L).
-  EXPECT_NEAR(advection_value(a, 0.5 + 0.7 * 3.0 - 2.0, 1.0, 3.0), 1.0, 1e-12);
+  EXPECT_NEAR(a.value_at(0.5 + 0.7 * 3.0 - 2.0, 1.0, 3.0), 1.0, 1e-12);
   a.profile = AdvectionIC::Profile::sine;
-  EXPECT_NEAR(advection_value(a, 0.75, 1.0), 1.0, 1e-15);  // sin(pi/2) after the shift
-  EXPECT_NEAR(advection_value(a, 0.25, 1.0), 0.0, 1e-15);
+  EXPECT_NEAR(a.value_at(0.75, 1.0), 1.0, 1e-15);  // sin(pi/2) after the shift
+  EXPECT_NEAR(a.value_at(0.25, 1.0), 0.0, 1e-15);
   a.profile = AdvectionIC::Profile::square;
   a.base = 0.5;
   a.width = 0.1;
-  EXPECT_EQ(advection_value(a, 0.55, 1.0), 1.5);
-  EXPECT_EQ(advection_value(a, 0.65, 1.0), 0.5);
+  EXPECT_EQ(a.value_at(0.55, 1.0), 1.5);
+  EXPECT_EQ(a.value_at(0.65, 1.0), 0.5);
 }
 
 TEST(InitialState, NegativePressureOrDensityNamesTheKey) {
@@ -100,7 +100,7 @@ TEST(InitialState, NegativePressureOrDensityNamesTheKey) {
     validate(s);
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("initial.state.p"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("initial.p"), std::string::npos) << e.what();
   }
 }
 

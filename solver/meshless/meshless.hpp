@@ -1,13 +1,28 @@
 #pragma once
-// The meshless Godunov methods mfv and mfm (Hopkins 2015) of the harness. The scheme is
+// The meshless family: the Godunov methods mfv and mfm of Hopkins 2015. The scheme is
 // scheme.hpp, the time loop simulation.hpp (on the shared particle loop and driver).
+#include <array>
+#include <string_view>
+
+#include "solver/family.hpp"
+#include "solver/meshless/options.hpp"
 #include "solver/run_config.hpp"
 
 namespace hydro::meshless {
 
-/// Runs one MFV or MFM simulation of `config` to scene.t_end, dispatching dimension and
-/// kernel once. Bad input -> Error; numerical failure -> status unstable with a reason.
-RunResult run(const RunConfig& config);
+struct Family {
+  static constexpr std::string_view name = "meshless";
+  static constexpr std::string_view description =
+      "meshless finite volume and finite mass (Hopkins 2015)";
+  static constexpr Axes axes{.kernel = true, .riemann = true, .limiter = true};
+  static constexpr std::array<MethodInfo, 2> methods{
+      {{"mfv", name, "meshless finite volume: mass flows through the faces", axes},
+       {"mfm", name, "meshless finite mass: the faces move with the contact", axes}}};
+  using Options = MeshlessOptions;
+  /// Runs one MFV or MFM simulation of `config` to scene.t_end, dispatching dimension and
+  /// kernel once. Bad input -> Error; numerical failure -> status unstable with a reason.
+  static RunResult run(const RunConfig& config);
+};
 
 /// The name and parameters of the formulation `config` runs (for results.json).
 void describe(const RunConfig& config, RunResult& result);

@@ -1,12 +1,6 @@
-#include "solver/kernels/registry.hpp"
-#include "solver/meshless/dispatch.hpp"
 #include "solver/meshless/simulation.hpp"
 
-namespace hydro::meshless::detail {
+#include "solver/particles/run_in.hpp"
 
-RunResult run_3d(const RunConfig& config) {
-  return kernels::with_kernel<3>(config.choice.kernel,
-                                 [&]<kernels::Kernel K>() { return Simulation<K>(config).run(); });
-}
-
-}  // namespace hydro::meshless::detail
+template hydro::RunResult hydro::particles::run_in<hydro::meshless::Simulation, 3>(
+    const hydro::RunConfig&);

@@ -26,12 +26,12 @@ using kernels::WendlandC4;
 
 using particles::test_scenes::sod_l1_rho;
 
-RunConfig periodic(int dim, double t_end, int resolution, Method method,
+RunConfig periodic(int dim, double t_end, int resolution, std::string method,
                    const std::string& kernel = "cubic-spline") {
   return particles::test_scenes::periodic(dim, t_end, resolution, method, kernel, 0.4);
 }
 
-RunConfig sod(int resolution, Method method, std::string solver,
+RunConfig sod(int resolution, std::string method, std::string solver,
               const std::string& kernel = "cubic-spline") {
   RunConfig c = particles::test_scenes::sod(resolution, method, kernel, 0.4);
   c.choice.riemann = solver;
@@ -105,7 +105,7 @@ double area_sum_ratio(const Simulation<K>& sim) {
 
 template <class K>
 double lattice_area_sum(int resolution) {
-  RunConfig c = periodic(K::dimension, 0.1, resolution, Method::mfm, std::string(K::name));
+  RunConfig c = periodic(K::dimension, 0.1, resolution, "mfm", std::string(K::name));
   Snapshot ic = ic::from_scene(c.scene, resolution);
   Simulation<K> sim(c, ic);
   sim.start();
@@ -136,7 +136,7 @@ double mean_closure_error(const Simulation<K>& sim) {
 template <class K>
 double closure_error(int n, bool smooth) {
   constexpr int Dim = K::dimension;
-  RunConfig c = periodic(Dim, 0.1, n, Method::mfm, std::string(K::name));
+  RunConfig c = periodic(Dim, 0.1, n, "mfm", std::string(K::name));
   Snapshot ic = ic::from_scene(c.scene, n);
   if (smooth) {
     for (auto& x : ic.coordinates)
@@ -175,11 +175,11 @@ TEST(Meshless, FaceAreaClosureOnIrregularArrangements) {
 
 /// A uniform gas at rest on 16^2 uniformly random particles in the unit box, periodic or
 /// walled by reflective walls on both axes, its faces closed by `closure`.
-RunConfig random_gas(const std::string& kernel, Method method, FaceClosure closure, bool walls,
+RunConfig random_gas(const std::string& kernel, std::string method, FaceClosure closure, bool walls,
                      double t_end = 0.1) {
   RunConfig c = periodic(2, t_end, 16, method, kernel);
   c.scene.arrangement = Arrangement::random;
-  c.choice.meshless.face_closure = closure;
+  family_options<MeshlessOptions>(c.choice).face_closure = closure;
   if (walls)
     for (int d = 0; d < 2; ++d) c.scene.boundary[d] = {Boundary::reflective, Boundary::reflective};
   return c;
@@ -202,8 +202,8 @@ std::vector<double> closure_bound(const std::vector<Closure>& open,
 template <class K>
 void expect_closed_faces(bool walls) {
   const std::string name(K::name);
-  Simulation<K> open(random_gas(name, Method::mfm, FaceClosure::none, walls));
-  Simulation<K> closed(random_gas(name, Method::mfm, FaceClosure::laplacian, walls));
+  Simulation<K> open(random_gas(name, "mfm", FaceClosure::none, walls));
+  Simulation<K> closed(random_gas(name, "mfm", FaceClosure::laplacian, walls));
   open.start();
   closed.start();
   const std::vector<Closure> a = face_closure(open), b = face_closure(closed);
@@ -275,8 +275,8 @@ TEST(Meshless, FaceClosureKeepsAUniformGasOnRandomParticlesUniform) {
   // and |p - 1| <= 16 eps + (gamma - 1) 3 max_i (sum_j |A'_ij| / V_i) a t^2 / 2.
   using K = CubicSpline<2>;
   constexpr double eps = std::numeric_limits<double>::epsilon(), t_end = 1.0;
-  for (Method method : {Method::mfm, Method::mfv}) {
-    const std::string m(name_of(method_names, method));
+  for (std::string method : {"mfm", "mfv"}) {
+    const std::string m(method);
     Simulation<K> probe_open(random_gas("cubic-spline", method, FaceClosure::none, false));
     Simulation<K> probe(random_gas("cubic-spline", method, FaceClosure::laplacian, false));
     probe_open.start();
@@ -311,7 +311,7 @@ TEST(Meshless, FaceClosureKeepsAUniformGasOnRandomParticlesUniform) {
 }
 
 template <class K>
-void expect_conserved(Method method, std::string solver) {
+void expect_conserved(std::string method, std::string solver) {
   // A shearing, compressing flow with pressure jumps on a jittered lattice: every pair flux
   // is computed bit-identically from both sides and applied with opposite signs, so the
   // totals change only by the rounding of the sums (1e-16 relative per term; 40 steps of
@@ -355,16 +355,16 @@ void expect_conserved(Method method, std::string solver) {
 }
 
 TEST(Meshless, MassMomentumEnergyConservedToRoundOff) {
-  expect_conserved<CubicSpline<1>>(Method::mfv, "hllc");
-  expect_conserved<CubicSpline<1>>(Method::mfm, "exact");
-  expect_conserved<WendlandC4<2>>(Method::mfv, "exact");
-  expect_conserved<WendlandC4<2>>(Method::mfm, "hllc");
-  expect_conserved<CubicSpline<3>>(Method::mfm, "trrs");
-  expect_conserved<CubicSpline<3>>(Method::mfv, "tsrs");
+  expect_conserved<CubicSpline<1>>("mfv", "hllc");
+  expect_conserved<CubicSpline<1>>("mfm", "exact");
+  expect_conserved<WendlandC4<2>>("mfv", "exact");
+  expect_conserved<WendlandC4<2>>("mfm", "hllc");
+  expect_conserved<CubicSpline<3>>("mfm", "trrs");
+  expect_conserved<CubicSpline<3>>("mfv", "tsrs");
 }
 
 TEST(Meshless, MfmKeepsParticleMassesExactly) {
-  RunConfig c = sod(100, Method::mfm, "hllc");
+  RunConfig c = sod(100, "mfm", "hllc");
   c.scene.t_end = 0.05;
   Simulation<CubicSpline<1>> sim(c);
   const std::vector<double> m0 = ic::from_scene(c.scene, 100).masses;
@@ -378,7 +378,7 @@ void expect_stays_uniform(int n) {
   // A gas at rest on a lattice: every face flux is p* n with the same p*, and the faces of
   // each particle cancel pair by pair, so nothing moves beyond round-off (1e-16 per term).
   constexpr int Dim = K::dimension;
-  for (Method method : {Method::mfv, Method::mfm}) {
+  for (std::string method : {"mfv", "mfm"}) {
     RunConfig c = periodic(Dim, 2.0, n, method, std::string(K::name));
     const RunResult r = Simulation<K>(c).run();
     ASSERT_EQ(r.status, Status::ok) << r.reason;
@@ -406,11 +406,11 @@ TEST(Meshless, SodConvergesAgainstExactSolution) {
   // A shock problem converges at first order at best (Toro 2009, sect. 16.1); with the
   // contact smeared over ~n^(1/2) particles the L1 order of rho is in [0.5, 1.2].
   const std::vector<int> res{100, 200, 400, 800};
-  for (Method method : {Method::mfm, Method::mfv})
+  for (std::string method : {"mfm", "mfv"})
     for (std::string solver : {"hllc", "exact"}) {
       std::vector<double> l1;
       for (int n : res) {
-        const RunResult r = run(sod(n, method, solver));
+        const RunResult r = Family::run(sod(n, method, solver));
         ASSERT_EQ(r.status, Status::ok) << r.reason;
         l1.push_back(sod_l1_rho(r.final));
       }
@@ -418,8 +418,8 @@ TEST(Meshless, SodConvergesAgainstExactSolution) {
       const double order = fitted_order(res, l1);
       EXPECT_GE(order, 0.5);
       EXPECT_LE(order, 1.2);
-      std::cout << name_of(method_names, method) << " " << solver << ": L1(rho) " << l1[0] << " "
-                << l1[1] << " " << l1[2] << " " << l1[3] << " order " << order << "\n";
+      std::cout << method << " " << solver << ": L1(rho) " << l1[0] << " " << l1[1] << " " << l1[2]
+                << " " << l1[3] << " order " << order << "\n";
     }
 }
 
@@ -427,12 +427,12 @@ TEST(Meshless, SodConvergesAgainstExactSolution) {
 /// velocity, not rho: the kernel sum on a lattice differs from 1 / spacing by a constant
 /// factor that depends on eta only (4e-5 for the cubic spline), a bias of rho = m / V that no
 /// resolution removes.
-double sound_wave_l1(int n, Method method, FaceClosure closure, double amplitude, double eta) {
+double sound_wave_l1(int n, std::string method, FaceClosure closure, double amplitude, double eta) {
   RunConfig c = periodic(1, 1.0, n, method);
   c.choice.eta = eta;
   c.choice.limiter = "none";
-  c.choice.meshless.pairwise_limiter = false;
-  c.choice.meshless.face_closure = closure;
+  family_options<MeshlessOptions>(c.choice).pairwise_limiter = false;
+  family_options<MeshlessOptions>(c.choice).face_closure = closure;
   const double cs = std::sqrt(c.scene.gamma), k = 2 * std::numbers::pi;
   c.scene.t_end = 1.0 / cs;  // one period in the unit box
   Snapshot ic = ic::from_scene(c.scene, n);
@@ -466,12 +466,12 @@ TEST(Meshless, SoundWaveConvergesAtSecondOrder) {
   // where the bias vanishes (< 1e-7).
   const std::vector<int> res{32, 64, 128, 256};
   for (FaceClosure closure : {FaceClosure::none, FaceClosure::laplacian})
-    for (Method method : {Method::mfm, Method::mfv}) {
+    for (std::string method : {"mfm", "mfv"}) {
       const bool open = closure == FaceClosure::none;
       const double amplitude = open ? 1e-4 : 1e-6,
                    eta = open ? kernels::default_eta("cubic-spline", 1) : 1.155;
-      const std::string what = std::string(name_of(method_names, method)) + " closure " +
-                               std::string(name_of(face_closure_names, closure));
+      const std::string what =
+          std::string(method) + " closure " + std::string(name_of(face_closure_names, closure));
       std::vector<double> l1;
       for (int n : res) l1.push_back(sound_wave_l1(n, method, closure, amplitude, eta));
       const double order = fitted_order(res, l1);
@@ -488,7 +488,7 @@ void expect_courant_step_on_spacing() {
   // the step does not grow with the kernel's support.
   constexpr int Dim = K::dimension;
   const int n = Dim == 1 ? 64 : Dim == 2 ? 16 : 8;
-  Simulation<K> sim(periodic(Dim, 0.1, n, Method::mfm, std::string(K::name)));
+  Simulation<K> sim(periodic(Dim, 0.1, n, "mfm", std::string(K::name)));
   sim.start();
   const double c = std::sqrt(5.0 / 3.0), expected = 0.4 / n / c;
   EXPECT_NEAR(sim.time_step(), expected, 1e-3 * expected) << K::name;
@@ -503,7 +503,7 @@ TEST(Meshless, TimeStepIsTheCourantConditionOnTheSpacing) {
 
 /// Noh's cold gas (rho 1, p 1e-6, speed u0 = 1 towards the origin) in the unit box of `Dim`
 /// with reflective walls at the origin's faces, n particles per axis, cfl 0.8.
-RunConfig cold_gas_at_walls(int dim, int n, Method method) {
+RunConfig cold_gas_at_walls(int dim, int n, std::string method) {
   RunConfig c = periodic(dim, 0.6, n, method);
   c.choice.cfl = 0.8;
   for (int d = 0; d < dim; ++d)
@@ -513,7 +513,7 @@ RunConfig cold_gas_at_walls(int dim, int n, Method method) {
 }
 
 template <class K>
-void expect_step_bounded_by_approach(Method method) {
+void expect_step_bounded_by_approach(std::string method) {
   // Each wall particle, half a spacing L from the wall, approaches its mirror image at 2 u0
   // (c ~ 1e-3 u0: nothing else limits the step). A pair that closes at speed w must close at
   // most cfl L per step, dt <= cfl L / (2 u0), or the particle passes its wall face (at the
@@ -525,14 +525,14 @@ void expect_step_bounded_by_approach(Method method) {
   Simulation<K> sim(c);
   sim.start();
   const double bound = c.choice.cfl * (1.0 / n) / (2 * 1.0);
-  EXPECT_LE(sim.time_step(), bound) << K::name << " " << name_of(method_names, method);
+  EXPECT_LE(sim.time_step(), bound) << K::name << " " << method;
   EXPECT_GT(sim.time_step(), 0.9 * bound) << "the step is not the approach speed's";
 }
 
 TEST(Meshless, ColdGasAtAWallStepsAtMostCflSpacingsOverTheApproachSpeed) {
-  expect_step_bounded_by_approach<CubicSpline<1>>(Method::mfm);
-  expect_step_bounded_by_approach<CubicSpline<1>>(Method::mfv);
-  expect_step_bounded_by_approach<WendlandC4<2>>(Method::mfm);
+  expect_step_bounded_by_approach<CubicSpline<1>>("mfm");
+  expect_step_bounded_by_approach<CubicSpline<1>>("mfv");
+  expect_step_bounded_by_approach<WendlandC4<2>>("mfm");
 }
 
 TEST(Meshless, DualEnergyKeepsTheColdInflowAdiabatic) {
@@ -546,10 +546,10 @@ TEST(Meshless, DualEnergyKeepsTheColdInflowAdiabatic) {
   // relative per flux, O(10) fluxes per particle-step, 70 steps). Behind the shock the thermal
   // energy is most of E, so the entropy is set from E, and the shock has raised it.
   using K = WendlandC4<2>;
-  RunConfig c = cold_gas_at_walls(2, 32, Method::mfv);
+  RunConfig c = cold_gas_at_walls(2, 32, "mfv");
   c.choice.kernel = std::string(K::name);
   c.choice.eta = kernels::default_eta(c.choice.kernel, 2);
-  c.choice.meshless.dual_energy = 1e-3;
+  family_options<MeshlessOptions>(c.choice).dual_energy = 1e-3;
   c.scene.t_end = 0.3;
   Simulation<K> start(c);
   start.start();
@@ -591,11 +591,11 @@ TEST(Meshless, WideKernelsAreStableAtTheCaseCfl) {
   // The sod case's cfl 0.8 with the support as length (dt = cfl H / v_sig, H = 2.5-3 dx)
   // put c dt / dx above 1 and the contact blew up by step 5 for quintic-spline and
   // wendland-c6; on the spacing c dt / dx <= 0.8 < 1, the MUSCL-Hancock bound.
-  for (Method method : {Method::mfm, Method::mfv})
+  for (std::string method : {"mfm", "mfv"})
     for (const char* kernel : {"quintic-spline", "wendland-c4", "wendland-c6"}) {
       RunConfig c = sod(400, method, "hllc", kernel);
       c.choice.cfl = 0.8;
-      const RunResult r = run(c);
+      const RunResult r = Family::run(c);
       EXPECT_EQ(r.status, Status::ok) << kernel << " " << r.reason;
     }
 }
@@ -603,7 +603,7 @@ TEST(Meshless, WideKernelsAreStableAtTheCaseCfl) {
 TEST(Meshless, DegenerateArrangementIsUnstableWithReason) {
   // Particles on a line in 2D: E_i has a zero eigenvalue across the line, so no gradient
   // exists there; the run must end unstable naming the matrix, the particle and the step.
-  RunConfig c = periodic(2, 0.1, 64, Method::mfm);
+  RunConfig c = periodic(2, 0.1, 64, "mfm");
   c.scene.box = {4, 4, 1};  // wide enough for the support H ~ 0.6 that a line gives
   Snapshot ic;
   ic.dimension = 2;
@@ -622,10 +622,10 @@ TEST(Meshless, DegenerateArrangementIsUnstableWithReason) {
 }
 
 TEST(Meshless, SameResultForAnyThreadCount) {
-  RunConfig c = sod(400, Method::mfv, "hllc");
-  const RunResult one = run(c);
+  RunConfig c = sod(400, "mfv", "hllc");
+  const RunResult one = Family::run(c);
   c.threads = 2;
-  const RunResult two = run(c);
+  const RunResult two = Family::run(c);
   ASSERT_EQ(one.status, Status::ok);
   EXPECT_EQ(one.final.densities, two.final.densities);
   EXPECT_EQ(one.final.velocities, two.final.velocities);
@@ -633,18 +633,18 @@ TEST(Meshless, SameResultForAnyThreadCount) {
 
 TEST(Meshless, FaceClosureGivesTheSameResultForAnyThreadCount) {
   // The solve's products gather per particle and its dot products sum in particle order.
-  RunConfig c = random_gas("cubic-spline", Method::mfm, FaceClosure::laplacian, true, 0.2);
+  RunConfig c = random_gas("cubic-spline", "mfm", FaceClosure::laplacian, true, 0.2);
   std::get<UniformIC>(c.scene.initial).state.v = {0.3, 0.2, 0};  // into two of the walls
-  const RunResult one = run(c);
+  const RunResult one = Family::run(c);
   c.threads = 2;
-  const RunResult two = run(c);
+  const RunResult two = Family::run(c);
   ASSERT_EQ(one.status, Status::ok) << one.reason;
   EXPECT_EQ(one.final.densities, two.final.densities);
   EXPECT_EQ(one.final.velocities, two.final.velocities);
 }
 
 TEST(Meshless, EndsExactlyAtTEndAndNamesItsFormulation) {
-  const RunResult r = run(sod(100, Method::mfm, "hllc"));
+  const RunResult r = Family::run(sod(100, "mfm", "hllc"));
   EXPECT_EQ(r.final.time, 0.2);
   EXPECT_EQ(r.element_steps, r.steps * static_cast<long long>(r.final.size()));
   EXPECT_NE(r.formulation.find("MFM"), std::string::npos);
@@ -688,7 +688,7 @@ Snapshot mirror_run(const RunConfig& c, int steps) {
 }
 
 template <class K>
-void expect_wall_is_mirror(Method method, FaceClosure closure = FaceClosure::none) {
+void expect_wall_is_mirror(std::string method, FaceClosure closure = FaceClosure::none) {
   // A reflective wall is the mirror plane of the flow: the ghosts are the mirror images of
   // the particles (positions, reflected velocities, gradients, matrices), so the walled run
   // equals the periodic run of the doubled box up to the rounding of sums taken in another
@@ -699,7 +699,8 @@ void expect_wall_is_mirror(Method method, FaceClosure closure = FaceClosure::non
   walled.scene.boundary[0] = {Boundary::reflective, Boundary::reflective};
   RunConfig doubled = periodic(Dim, 1, 2 * n, method, std::string(K::name));
   doubled.scene.box[0] = 2;
-  walled.choice.meshless.face_closure = doubled.choice.meshless.face_closure = closure;
+  family_options<MeshlessOptions>(walled.choice).face_closure =
+      family_options<MeshlessOptions>(doubled.choice).face_closure = closure;
   const Snapshot a = mirror_run<K>(walled, 20), b = mirror_run<K>(doubled, 20);
   ASSERT_EQ(a.size(), b.size());
   double worst = 0, moved = 0;
@@ -716,33 +717,33 @@ void expect_wall_is_mirror(Method method, FaceClosure closure = FaceClosure::non
     moved = std::max(moved, std::abs(a.velocities[i][0] -
                                      0.1 * std::sin(std::numbers::pi * a.coordinates[i][0])));
   }
-  EXPECT_LT(worst, 1e-10) << K::name << " " << name_of(method_names, method);
+  EXPECT_LT(worst, 1e-10) << K::name << " " << method;
   EXPECT_GT(moved, 1e-4) << "the flow did not evolve";
 }
 
 TEST(Meshless, ReflectiveWallIsTheMirrorOfAPeriodicBox) {
-  expect_wall_is_mirror<CubicSpline<1>>(Method::mfm);
-  expect_wall_is_mirror<CubicSpline<1>>(Method::mfv);
-  expect_wall_is_mirror<WendlandC4<2>>(Method::mfm);
-  expect_wall_is_mirror<WendlandC4<2>>(Method::mfv);
+  expect_wall_is_mirror<CubicSpline<1>>("mfm");
+  expect_wall_is_mirror<CubicSpline<1>>("mfv");
+  expect_wall_is_mirror<WendlandC4<2>>("mfm");
+  expect_wall_is_mirror<WendlandC4<2>>("mfv");
   // Closed faces: the walled solve (lambda's normal component mirrored) and the doubled box's
   // (periodic, lambda up to a constant) agree to their tolerance, 1e-14 of the areas.
-  expect_wall_is_mirror<WendlandC4<2>>(Method::mfm, FaceClosure::laplacian);
+  expect_wall_is_mirror<WendlandC4<2>>("mfm", FaceClosure::laplacian);
 }
 
 TEST(Meshless, BadInputIsAnError) {
-  RunConfig c = sod(100, Method::mfm, "hllc");
+  RunConfig c = sod(100, "mfm", "hllc");
   c.choice.kernel = "no-such-kernel";
-  EXPECT_THROW(run(c), Error);
-  c = sod(100, Method::mfv, "hllc");
+  EXPECT_THROW(Family::run(c), Error);
+  c = sod(100, "mfv", "hllc");
   c.scene.boundary[0] = {Boundary::reflective, Boundary::periodic};
-  EXPECT_THROW(run(c), Error);
-  c = sod(100, Method::mfv, "hllc");
-  c.choice.method = Method::sph;
-  EXPECT_THROW(run(c), Error);
-  c = sod(100, Method::mfv, "hllc");
-  c.choice.meshless.condition_limit = 0.5;
-  EXPECT_THROW(run(c), Error);
+  EXPECT_THROW(Family::run(c), Error);
+  c = sod(100, "mfv", "hllc");
+  c.choice.method = "sph";
+  EXPECT_THROW(Family::run(c), Error);
+  c = sod(100, "mfv", "hllc");
+  family_options<MeshlessOptions>(c.choice).condition_limit = 0.5;
+  EXPECT_THROW(Family::run(c), Error);
 }
 
 }  // namespace

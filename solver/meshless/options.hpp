@@ -1,5 +1,6 @@
 #pragma once
 // The parameters of the meshless schemes mfv and mfm (case keys meshless.*).
+#include "solver/keys.hpp"
 #include "solver/names.hpp"
 
 namespace hydro {
@@ -29,6 +30,33 @@ struct MeshlessOptions {
   /// this fraction of E, the pressure comes from the entropy P / rho^gamma carried with the
   /// mass instead. 0: off (the pressure always from E).
   double dual_energy = 0;
+
+  template <class K>
+  void keys(K& k) {
+    k.boolean(pairwise_limiter, {"pairwise_limiter",
+                                 "Hopkins' pairwise limiter after sweep.limiter "
+                                 "(Hopkins 2015, appendix B)"});
+    k.real(condition_limit, {"condition_limit",
+                             "condition number of E_i above which the "
+                             "SPH-style gradient is used",
+                             range::at_least(1)});
+    k.real(degenerate_limit, {"degenerate_limit",
+                              "condition number of E_i above which the run "
+                              "ends unstable, >= condition_limit",
+                              range::at_least(1)});
+    k.check(degenerate_limit >= condition_limit, "degenerate_limit",
+            "must be >= meshless.condition_limit");
+    k.choice(face_closure, face_closure_names,
+             {"face_closure",
+              "none (Hopkins 2015 eq. 18 areas) or laplacian (areas corrected so "
+              "that sum_j A_ij = 0 on any arrangement: a uniform state stays "
+              "uniform)"});
+    k.real(dual_energy, {"dual_energy",
+                         "thermal fraction of the total energy below which the "
+                         "pressure comes from the entropy carried with the mass "
+                         "(Bryan et al. 1995); 0 is off",
+                         range::in_right_open(0, 1)});
+  }
 };
 
 }  // namespace hydro

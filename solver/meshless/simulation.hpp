@@ -11,6 +11,7 @@
 #include <string>
 
 #include "solver/error.hpp"
+#include "solver/family.hpp"
 #include "solver/first_error.hpp"
 #include "solver/ic/ic.hpp"
 #include "solver/kernels/kernels.hpp"
@@ -81,7 +82,7 @@ class Simulation {
 
   /// Runs to scene.t_end with the shared loop (limits, dt collapse, failures -> status).
   RunResult run() {
-    RunResult r = particles::run_loop(config_, *this, name());
+    RunResult r = run_loop(config_, *this, name());
     r.parameters.emplace_back("fallback_particle_steps", static_cast<double>(fallbacks_));
     // The face closure's cost: its sweeps over the pair lists (one to assemble, one per
     // conjugate-gradient iteration, one per true residual); 0 when it is off.
@@ -130,9 +131,9 @@ class Simulation {
   static S make_scheme(const RunConfig& config) {
     S s;
     s.gas = IdealGas{config.scene.gamma};
-    s.finite_mass = config.choice.method == Method::mfm;
+    s.finite_mass = config.choice.method == "mfm";
     s.face_fluxes = face_fluxes<Dim>(config.choice.riemann, config.choice.limiter, s.finite_mass);
-    s.options = config.choice.meshless;
+    s.options = family_options<MeshlessOptions>(config.choice);
     s.cfl = config.choice.cfl;
     return s;
   }

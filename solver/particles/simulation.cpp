@@ -3,8 +3,6 @@
 #include <cmath>
 #include <variant>
 
-#include "solver/ic/initial_state.hpp"
-
 namespace hydro::particles {
 
 void validate_particle_run(const RunConfig& config, std::string_view method) {
@@ -33,7 +31,7 @@ void validate_particle_run(const RunConfig& config, std::string_view method) {
   }
   if (std::holds_alternative<AdvectionIC>(s.initial))
     throw Error(tag + ": initial.type advection is for the advection methods only");
-  ic::validate(s);
+  validate(s);
 }
 
 DriverOptions driver_options(const RunConfig& config) {
@@ -41,17 +39,6 @@ DriverOptions driver_options(const RunConfig& config) {
   o.eta = config.choice.eta;
   o.threads = std::max(1, config.threads);
   return o;
-}
-
-RunResult run_in_dimension(const RunConfig& config, RunEntry one, RunEntry two, RunEntry three) {
-  switch (config.scene.dimension) {
-    case 1:
-      return one(config);
-    case 2:
-      return two(config);
-    default:
-      return three(config);
-  }
 }
 
 }  // namespace hydro::particles

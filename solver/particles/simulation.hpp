@@ -1,10 +1,7 @@
 #pragma once
 // What every particle method (sph, mfv, mfm) does around its scheme, written once: the input
-// checks they share, the domain and driver options of a run, the time loop with its limits
-// and stability verdicts (run_loop), and the snapshot in id order. A method's Simulation
-// class supplies start(), time_step(), step(t, dt), size() and snapshot(t); the loop owns the
-// rest, so a step-size collapse, a NumericalFailure or an exceeded limit ends every method's
-// run the same way, with what, where and when.
+// checks they share, the domain and driver options of a run, loading and the snapshot in id
+// order. The time loop is every method's (solver/loop.hpp).
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -31,10 +28,6 @@ void validate_particle_run(const RunConfig& config, std::string_view method);
 
 /// The driver options of a run (eta, threads).
 DriverOptions driver_options(const RunConfig& config);
-
-/// The run of `config` by the entry point of its dimension (1, 2, else 3).
-using RunEntry = RunResult (*)(const RunConfig&);
-RunResult run_in_dimension(const RunConfig& config, RunEntry one, RunEntry two, RunEntry three);
 
 /// The core arrays of `p` from the particles of `ic` (positions, velocities, masses, ids);
 /// h = 0, for the driver to solve.
@@ -113,71 +106,6 @@ Snapshot snapshot_of(const Particles<Dim, Fields>& p, std::size_t count, const S
     s.ids.push_back(p.id[i]);
   }
   return s;
-}
-
-/// Ends `result` with `status` and "what at step N, t = T".
-inline void stop_run(RunResult& result, Status status, const std::string& what, long steps,
-                     double t) {
-  std::ostringstream out;
-  out.precision(6);
-  out << what << " at step " << steps << ", t = " << t;
-  result.status = status;
-  result.reason = out.str();
-}
-
-/// Runs `sim` from t = 0 to scene.t_end (steps cut to end exactly there and on the scene's
-/// output times, where it shows the state to config.observe), checking the
-/// limits before and the stability after every step: a NumericalFailure (prefixed by
-/// `method`) or a step below limits.min_dt_fraction of the first is status unstable, an
-/// exceeded max_steps or wall_seconds is status failed.
-template <class Sim>
-RunResult run_loop(const RunConfig& config, Sim& sim, std::string_view method) {
-  RunResult result;
-  const auto start_time = std::chrono::steady_clock::now();
-  const std::string prefix = std::string(method) + ": ";
-  double t = 0, first_dt = 0;
-  long steps = 0;
-  std::size_t observed = 0;  // output times shown to config.observe
-  try {
-    sim.start();
-    observe_outputs(config, t, observed, [&] { return sim.snapshot(t); });
-    while (t < config.scene.t_end) {
-      if (steps >= config.limits.max_steps) {
-        stop_run(result, Status::failed,
-                 "max_steps " + std::to_string(config.limits.max_steps) + " reached", steps, t);
-        break;
-      }
-      const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start_time;
-      if (wall.count() > config.limits.wall_seconds) {
-        stop_run(result, Status::failed,
-                 "wall_seconds " + std::to_string(config.limits.wall_seconds) + " exceeded", steps,
-                 t);
-        break;
-      }
-      const double dt_cfl = sim.time_step();
-      if (steps == 0) first_dt = dt_cfl;
-      if (!(dt_cfl >= config.limits.min_dt_fraction * first_dt)) {
-        std::ostringstream why;
-        why.precision(6);
-        why << prefix << "time step collapsed to " << dt_cfl << " (first step " << first_dt << ")";
-        stop_run(result, Status::unstable, why.str(), steps, t);
-        break;
-      }
-      const double stop = next_stop(config.scene, t);
-      const bool last = dt_cfl >= stop - t;
-      const double dt = last ? stop - t : dt_cfl;
-      sim.step(t, dt);
-      t = last ? stop : t + dt;
-      ++steps;
-      observe_outputs(config, t, observed, [&] { return sim.snapshot(t); });
-    }
-  } catch (const NumericalFailure& e) {
-    stop_run(result, Status::unstable, prefix + e.what(), steps, t);
-  }
-  result.steps = steps;
-  result.element_steps = steps * static_cast<long long>(sim.size());
-  result.final = sim.snapshot(t);
-  return result;
 }
 
 }  // namespace hydro::particles

@@ -13,7 +13,7 @@ namespace hydro::particles::test_scenes {
 
 /// A uniform gas (rho = 1, p = 1, gamma = 5/3) in the periodic unit box of `dim`, run by
 /// `method` with `kernel` at its default eta.
-inline RunConfig periodic(int dim, double t_end, int resolution, Method method,
+inline RunConfig periodic(int dim, double t_end, int resolution, std::string method,
                           const std::string& kernel, double cfl) {
   RunConfig c;
   c.scene.dimension = dim;
@@ -33,7 +33,7 @@ inline RunConfig periodic(int dim, double t_end, int resolution, Method method,
 /// Sod (1978) in the periodic box [0, 2) with the diaphragm at x = 1; the second interface
 /// at x = 0 = 2 sends its waves no further than x = 0.24 and 1.65 by t = 0.2, so the single
 /// Riemann problem's exact solution holds on [0.5, 1.5].
-inline RunConfig sod(int resolution, Method method, const std::string& kernel, double cfl) {
+inline RunConfig sod(int resolution, std::string method, const std::string& kernel, double cfl) {
   RunConfig c = periodic(1, 0.2, resolution, method, kernel, cfl);
   c.scene.gamma = 1.4;
   c.scene.box = {2, 1, 1};

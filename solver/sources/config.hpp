@@ -2,6 +2,7 @@
 // The external accelerations a scene names (case keys sources.*; seed section 10.1) and the
 // integrators of their source step; sources.hpp applies them.
 #include <array>
+#include "solver/keys.hpp"
 #include "solver/names.hpp"
 
 namespace hydro {
@@ -21,6 +22,17 @@ struct Sources {
   std::array<double, 3> acceleration{0, 0, 0};  ///< constant
   double radial = 0;  ///< magnitude, from the box centre, positive outwards
   Integrator integrator = Integrator::rk2;
+
+  template <class K>
+  void keys(K& k) {
+    k.choice(type, source_names, {"type", "the acceleration field", {}, false, {}, "source"});
+    if (k.applies(type == SourceType::constant))
+      k.point(acceleration, {"acceleration", "constant: acceleration, one number or one per axis"});
+    if (k.applies(type == SourceType::radial))
+      k.real(radial, {"radial", "radial: magnitude from the box centre, > 0 outwards"});
+    if (k.applies(type != SourceType::none))
+      k.choice(integrator, integrator_names, {"integrator", "the source step's integrator"});
+  }
 };
 
 }  // namespace hydro

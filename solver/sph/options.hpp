@@ -1,5 +1,6 @@
 #pragma once
 // The parameters of the SPH scheme (case keys sph.*).
+#include "solver/keys.hpp"
 #include "solver/names.hpp"
 
 namespace hydro {
@@ -20,6 +21,24 @@ struct SphOptions {
   double alpha_min = 0.1;    ///< Morris & Monaghan 1997: floor of alpha
   double alpha_decay = 0.1;  ///< Morris & Monaghan 1997: tau = h / (alpha_decay c)
   double conduction = 0;     ///< artificial conduction alpha_u (Price 2008); 0 = off
+
+  template <class K>
+  void keys(K& k) {
+    k.real(alpha, {"alpha", "artificial viscosity alpha (the ceiling of a time-dependent alpha)",
+                   range::at_least(0)});
+    k.real(beta, {"beta", "the quadratic viscosity term beta (Monaghan 1997)", range::at_least(0)});
+    k.boolean(balsara, {"balsara", "Balsara 1995 shear switch (2D and 3D)"});
+    k.choice(alpha_switch, viscosity_switch_names,
+             {"alpha_switch", "time-dependent alpha", {}, false, {}, "viscosity switch"});
+    k.real(alpha_min,
+           {"alpha_min", "morris-monaghan floor of alpha, <= sph.alpha", range::at_least(0)});
+    k.check(alpha_switch == ViscositySwitch::none || alpha_min <= alpha, "alpha_min",
+            "must be <= sph.alpha (the ceiling of the morris-monaghan alpha)");
+    k.real(alpha_decay,
+           {"alpha_decay", "morris-monaghan decay, tau = h / (alpha_decay c)", range::positive()});
+    k.real(conduction, {"conduction", "artificial conduction alpha_u (Price 2008); 0 is off",
+                        range::at_least(0)});
+  }
 };
 
 }  // namespace hydro

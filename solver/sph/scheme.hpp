@@ -23,7 +23,7 @@
 #include "solver/gas/ideal_gas.hpp"
 #include "solver/particles/driver.hpp"
 #include "solver/particles/particles.hpp"
-#include "solver/run_config.hpp"
+#include "solver/sph/options.hpp"
 
 namespace hydro::sph {
 

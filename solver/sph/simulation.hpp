@@ -12,6 +12,7 @@
 #include <string>
 
 #include "solver/error.hpp"
+#include "solver/family.hpp"
 #include "solver/first_error.hpp"
 #include "solver/ic/ic.hpp"
 #include "solver/kernels/kernels.hpp"
@@ -39,7 +40,8 @@ class Simulation {
   /// state's pressures) instead of the scene's initial condition.
   Simulation(const RunConfig& config, const Snapshot& ic)
       : config_(config),
-        scheme_{IdealGas{config.scene.gamma}, config.choice.sph, config.choice.cfl},
+        scheme_{IdealGas{config.scene.gamma}, family_options<SphOptions>(config.choice),
+                config.choice.cfl},
         driver_(particles::domain_of<Dim>(config.scene),
                 particles::Walls<Dim>::from_scene(config.scene), ic.size(),
                 particles::driver_options(config)),
@@ -47,9 +49,9 @@ class Simulation {
     particles::load(p_, ic);
     for (std::size_t i = 0; i < ic.size(); ++i) {
       p_.fields.w[i] = p_.v[i];
-      p_.fields.alpha[i] = config.choice.sph.alpha_switch == ViscositySwitch::none
-                               ? config.choice.sph.alpha
-                               : config.choice.sph.alpha_min;
+      p_.fields.alpha[i] = scheme_.options.alpha_switch == ViscositySwitch::none
+                               ? scheme_.options.alpha
+                               : scheme_.options.alpha_min;
       p_.fields.A[i] = ic.pressures[i];  // pressure until the first density pass gives A
     }
   }
@@ -79,7 +81,7 @@ class Simulation {
   }
 
   /// Runs to scene.t_end with the shared loop (limits, dt collapse, failures -> status).
-  RunResult run() { return particles::run_loop(config_, *this, "sph"); }
+  RunResult run() { return run_loop(config_, *this, "sph"); }
 
   /// The real particles (what a step advances).
   std::size_t size() const { return real(); }

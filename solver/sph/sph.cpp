@@ -5,30 +5,30 @@
 
 #include "solver/error.hpp"
 #include "solver/kernels/registry.hpp"
+#include "solver/particles/run_in.hpp"
 #include "solver/particles/simulation.hpp"
-#include "solver/sph/dispatch.hpp"
+#include "solver/sph/simulation.hpp"
+
+namespace hydro {
+// Instantiated per dimension in sph_1d.cpp, _2d, _3d.
+extern template RunResult particles::run_in<sph::Simulation, 1>(const RunConfig&);
+extern template RunResult particles::run_in<sph::Simulation, 2>(const RunConfig&);
+extern template RunResult particles::run_in<sph::Simulation, 3>(const RunConfig&);
+}  // namespace hydro
 
 namespace hydro::sph {
 namespace {
 
 void validate(const RunConfig& config) {
-  const MethodChoice& m = config.choice;
-  const SphOptions& o = m.sph;
-  if (m.method != Method::sph)
-    throw Error("sph: method '" + std::string(name_of(method_names, m.method)) + "' is not sph");
+  check_family_method<Family>(config.choice);
   particles::validate_particle_run(config, "sph");
-  if (!(o.alpha >= 0)) throw Error("sph: sph.alpha must be >= 0");
-  if (!(o.beta >= 0)) throw Error("sph: sph.beta must be >= 0");
-  if (o.alpha_switch == ViscositySwitch::morris_monaghan &&
-      !(o.alpha_min >= 0 && o.alpha_min <= o.alpha && o.alpha_decay > 0))
-    throw Error("sph: morris-monaghan needs 0 <= sph.alpha_min <= sph.alpha, sph.alpha_decay > 0");
-  if (!(o.conduction >= 0)) throw Error("sph: sph.conduction must be >= 0");
+  keys::validate(family_options<SphOptions>(config.choice), "sph", config.scene);
 }
 
 }  // namespace
 
 void describe(const RunConfig& config, RunResult& result) {
-  const SphOptions& o = config.choice.sph;
+  const SphOptions o = family_options<SphOptions>(config.choice);
   const bool mm = o.alpha_switch == ViscositySwitch::morris_monaghan;
   result.formulation =
       "density-entropy SPH (Springel & Hernquist 2002), grad-h terms, number-density h; AV "
@@ -49,10 +49,9 @@ void describe(const RunConfig& config, RunResult& result) {
   }
 }
 
-RunResult run(const RunConfig& config) {
+RunResult Family::run(const RunConfig& config) {
   validate(config);
-  RunResult result =
-      particles::run_in_dimension(config, detail::run_1d, detail::run_2d, detail::run_3d);
+  RunResult result = particles::run_in_dimension<Simulation>(config);
   describe(config, result);
   return result;
 }

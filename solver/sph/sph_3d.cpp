@@ -1,12 +1,6 @@
-#include "solver/kernels/registry.hpp"
-#include "solver/sph/dispatch.hpp"
 #include "solver/sph/simulation.hpp"
 
-namespace hydro::sph::detail {
+#include "solver/particles/run_in.hpp"
 
-RunResult run_3d(const RunConfig& config) {
-  return kernels::with_kernel<3>(config.choice.kernel,
-                                 [&]<kernels::Kernel K>() { return Simulation<K>(config).run(); });
-}
-
-}  // namespace hydro::sph::detail
+template hydro::RunResult hydro::particles::run_in<hydro::sph::Simulation, 3>(
+    const hydro::RunConfig&);

@@ -21,11 +21,11 @@ using kernels::WendlandC4;
 using particles::test_scenes::sod_l1_rho;
 
 RunConfig periodic(int dim, double t_end, int resolution, const std::string& kernel) {
-  return particles::test_scenes::periodic(dim, t_end, resolution, Method::sph, kernel, 0.3);
+  return particles::test_scenes::periodic(dim, t_end, resolution, "sph", kernel, 0.3);
 }
 
 RunConfig sod(int resolution, const std::string& kernel) {
-  return particles::test_scenes::sod(resolution, Method::sph, kernel, 0.3);
+  return particles::test_scenes::sod(resolution, "sph", kernel, 0.3);
 }
 
 /// The cubic lattice of `config` (rho = p = 1) with v_x = amplitude c sin(2 pi x / L).
@@ -79,7 +79,7 @@ TEST(Sph, ObserveSeesTheStateAtEachOutputTimeExactly) {
   c.scene.output_times = {0, 0.03, 0.1};
   std::vector<double> times;
   c.observe = [&](const Snapshot& s) { times.push_back(s.time); };
-  const RunResult r = run(c);
+  const RunResult r = Family::run(c);
   ASSERT_EQ(r.status, Status::ok) << r.reason;
   EXPECT_EQ(times, c.scene.output_times);
 }
@@ -89,8 +89,8 @@ TEST(Sph, MomentumConservedToRoundOff) {
   // time-dependent alpha and conduction: every pair term is antisymmetric, so sum m v changes only
   // by the rounding of the sums (1e-16 per term, far below 1e-13 of the momentum scale).
   RunConfig c = periodic(2, 0.1, 20, "wendland-c4");
-  c.choice.sph.alpha_switch = ViscositySwitch::morris_monaghan;
-  c.choice.sph.conduction = 1;
+  family_options<SphOptions>(c.choice).alpha_switch = ViscositySwitch::morris_monaghan;
+  family_options<SphOptions>(c.choice).conduction = 1;
   Snapshot ic = ic::from_scene(c.scene, c.choice.resolution);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -125,7 +125,7 @@ TEST(Sph, MomentumConservedToRoundOff) {
 double energy_error(double cfl) {
   RunConfig c = periodic(1, 1.0, 64, "cubic-spline");
   c.choice.cfl = cfl;
-  c.choice.sph.alpha = 0;
+  family_options<SphOptions>(c.choice).alpha = 0;
   Simulation<CubicSpline<1>> sim(c, sound_wave(c, 0.05));
   sim.start();
   const double e0 = sim.energy();
@@ -146,7 +146,7 @@ TEST(Sph, SymmetricForcePassIsTheBruteForceGather) {
   // rounding of the kernel values (1e-16 relative per term, 1e-13 of the largest |a|).
   RunConfig c = periodic(2, 0.1, 12, "cubic-spline");
   c.scene.boundary[0] = {Boundary::reflective, Boundary::reflective};
-  c.choice.sph.conduction = 1;
+  family_options<SphOptions>(c.choice).conduction = 1;
   Snapshot ic = ic::from_scene(c.scene, c.choice.resolution);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -198,7 +198,7 @@ TEST(Sph, EntropyConstantWithoutViscosityAndRisingWithIt) {
   // Without viscosity dA/dt = 0 exactly (S&H 2002 eq. 10); with it, Pi_ij v_ij . grad W >= 0
   // for every pair, so no particle's entropy falls.
   RunConfig c = periodic(1, 0.5, 64, "cubic-spline");
-  c.choice.sph.alpha = 0;
+  family_options<SphOptions>(c.choice).alpha = 0;
   {
     Simulation<CubicSpline<1>> sim(c, sound_wave(c, 0.05));
     sim.start();
@@ -241,7 +241,7 @@ TEST(Sph, SodConvergesAgainstExactSolution) {
     std::vector<double> l1;
     const std::vector<int> res{200, 400, 800, 1600};
     for (int n : res) {
-      const RunResult r = run(sod(n, kernel));
+      const RunResult r = Family::run(sod(n, kernel));
       ASSERT_EQ(r.status, Status::ok) << r.reason;
       l1.push_back(sod_l1_rho(r.final));
     }
@@ -271,11 +271,11 @@ TEST(Sph, SodWithTransmissiveWallsMatchesThePeriodicRun) {
   c.scene.boundary[0] = {Boundary::transmissive, Boundary::transmissive};
   auto& r = std::get<RiemannIC>(c.scene.initial);
   r.x0 = 0.5;
-  const RunResult walls = run(c);
+  const RunResult walls = Family::run(c);
   ASSERT_EQ(walls.status, Status::ok) << walls.reason;
   Snapshot shifted = walls.final;
   for (auto& x : shifted.coordinates) x[0] += 0.5;  // compare on [0.6, 1.4] of the doubled box
-  const RunResult periodic_run = run(sod(1600, "cubic-spline"));
+  const RunResult periodic_run = Family::run(sod(1600, "cubic-spline"));
   EXPECT_NEAR(sod_l1_rho(shifted), sod_l1_rho(periodic_run.final),
               0.1 * sod_l1_rho(periodic_run.final));
 }
@@ -286,7 +286,7 @@ TEST(Sph, ReflectiveBoxKeepsGasAtRest) {
   RunConfig c = periodic(2, 1.0, 16, "wendland-c4");
   c.scene.boundary[0] = {Boundary::reflective, Boundary::reflective};
   c.scene.boundary[1] = {Boundary::reflective, Boundary::reflective};
-  const RunResult r = run(c);
+  const RunResult r = Family::run(c);
   ASSERT_EQ(r.status, Status::ok) << r.reason;
   double v_max = 0;
   for (const auto& v : r.final.velocities) v_max = std::max(v_max, std::hypot(v[0], v[1]));
@@ -309,16 +309,16 @@ TEST(Sph, ParticleAtAWallIsNotPairedWithItsOwnMirrorImage) {
 
 TEST(Sph, SameResultForAnyThreadCount) {
   RunConfig c = sod(400, "cubic-spline");
-  const RunResult one = run(c);
+  const RunResult one = Family::run(c);
   c.threads = 2;
-  const RunResult two = run(c);
+  const RunResult two = Family::run(c);
   ASSERT_EQ(one.status, Status::ok);
   EXPECT_EQ(one.final.densities, two.final.densities);
   EXPECT_EQ(one.final.velocities, two.final.velocities);
 }
 
 TEST(Sph, EndsExactlyAtTEndAndNamesItsFormulation) {
-  const RunResult r = run(sod(200, "cubic-spline"));
+  const RunResult r = Family::run(sod(200, "cubic-spline"));
   EXPECT_EQ(r.final.time, 0.2);
   EXPECT_EQ(r.element_steps, r.steps * static_cast<long long>(r.final.size()));
   EXPECT_NE(r.formulation.find("Springel & Hernquist"), std::string::npos);
@@ -328,28 +328,28 @@ TEST(Sph, EndsExactlyAtTEndAndNamesItsFormulation) {
 TEST(Sph, BadInputIsAnError) {
   RunConfig c = sod(100, "cubic-spline");
   c.choice.kernel = "no-such-kernel";
-  EXPECT_THROW(run(c), Error);
+  EXPECT_THROW(Family::run(c), Error);
   c = sod(100, "cubic-spline");
   c.scene.boundary[0] = {Boundary::reflective, Boundary::periodic};
-  EXPECT_THROW(run(c), Error);
+  EXPECT_THROW(Family::run(c), Error);
   c = sod(100, "cubic-spline");
   c.choice.cfl = 1.5;
-  EXPECT_THROW(run(c), Error);
+  EXPECT_THROW(Family::run(c), Error);
 }
 
 TEST(Sph, CollapsingTimeStepIsUnstable) {
   // Colliding streams at Mach 50 with no viscosity: particles interpenetrate and the step
   // collapses or particles pair; either way the run must end unstable with a reason.
   RunConfig c = periodic(1, 1.0, 64, "cubic-spline");
-  c.choice.sph.alpha = 0;
-  c.choice.sph.beta = 0;
+  family_options<SphOptions>(c.choice).alpha = 0;
+  family_options<SphOptions>(c.choice).beta = 0;
   c.limits.min_dt_fraction = 0.05;
   RiemannIC r;
   r.x0 = 0.5;
   r.left = {1.0, {60, 0, 0}, 1.0};
   r.right = {1.0, {-60, 0, 0}, 1.0};
   c.scene.initial = r;
-  const RunResult res = run(c);
+  const RunResult res = Family::run(c);
   EXPECT_EQ(res.status, Status::unstable);
   EXPECT_NE(res.reason.find("step"), std::string::npos) << res.reason;
 }

@@ -1,0 +1,83 @@
+#pragma once
+// The axes of a sweep ([sweep], and the overrides [quick], [sweep.METHOD], [quick.METHOD]).
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "solver/kernels/by_name.hpp"
+#include "solver/methods.hpp"
+#include "solver/reconstruction/limiters.hpp"
+#include "solver/riemann/riemann.hpp"
+#include "solver/scene.hpp"
+
+namespace hydro::verification {
+
+/// The axes of a sweep; an empty axis of an override means "as in the table it overrides".
+struct SweepAxes {
+  std::vector<int> resolution;
+  std::vector<std::string> method;
+  std::vector<std::string> kernel;
+  std::vector<double> eta;
+  std::vector<std::string> riemann;
+  std::vector<std::string> limiter;
+  std::vector<double> cfl;
+
+  /// What the table is: [sweep] itself (with the defaults), [quick] (overrides), or one
+  /// method's table (overrides of the axes `of` uses; not set: not a method's table).
+  bool overrides = false;
+  const MethodInfo* of = nullptr;
+
+  template <class K>
+  void keys(K& k) {
+    const std::string_view as = overrides ? "<as the table it overrides>" : "";
+    if (!overrides) {
+      k.set_default(kernel, std::vector<std::string>{"cubic-spline"});
+      k.set_default(riemann, std::vector<std::string>{"hllc"});
+      k.set_default(limiter, std::vector<std::string>{"vanleer"});
+      k.set_default(cfl, std::vector<double>{0.8});
+    }
+    k.list(resolution,
+           {"resolution", "cells or particles along x", range::in(2, 1e8), !overrides, as});
+    if (!of) {  // a method table has no method axis
+      k.choices(method, method_names(), {"method", "methods", {}, !overrides, as});
+      for (const std::string& m : method) check_equations(k, m);
+    }
+    const Axes uses = of ? of->axes : Axes{true, true, true};
+    k.choices(kernel, kernels::names(), {"kernel", "particle methods: kernels", {}, false, as});
+    k.list(eta, {"eta", "particle methods: h = eta (m / rho)^(1/dim)", range::positive(), false,
+                 overrides ? as : "<the kernel's default eta>"});
+    k.choices(riemann, riemann::solver_names(),
+              {"riemann", "Riemann solvers", {}, false, as, "riemann solver"});
+    k.choices(limiter, reconstruction::limiter_names(), {"limiter", "limiters", {}, false, as});
+    k.list(cfl, {"cfl", "Courant numbers", range::in_left_open(0, 1), false, as});
+    for (const auto& [axis, used, given] : {std::tuple{"kernel", uses.kernel, !kernel.empty()},
+                                            {"eta", uses.kernel, !eta.empty()},
+                                            {"riemann", uses.riemann, !riemann.empty()},
+                                            {"limiter", uses.limiter, !limiter.empty()}})
+      k.check(used || !given, axis,
+              "method '" + std::string(of ? of->name : "") + "' does not use this axis");
+  }
+
+ private:
+  /// A method of sweep.method must solve the equations of the scene.
+  template <class K>
+  static void check_equations(K& k, const std::string& m) {
+    const Scene& s = k.scene();
+    const bool scalar = equations_of(s.initial) == Equations::advection;
+    const auto known = method_names();
+    if (std::find(known.begin(), known.end(), m) == known.end()) return;  // choices() reports it
+    const bool advection = method_info(m).equations == Equations::advection;
+    k.check(advection == scalar, "method",
+            "method '" + m + "' solves the " + (advection ? "advection" : "Euler") + " equation" +
+                (advection ? "" : "s") + " but initial.type = " +
+                std::string(std::visit([](const auto& ic) { return ic.name; }, s.initial)));
+  }
+};
+
+/// Whether axis values were given (an override replaces only those).
+template <class T>
+void replace_if_given(std::vector<T>& axis, const std::vector<T>& with) {
+  if (!with.empty()) axis = with;
+}
+
+}  // namespace hydro::verification
