@@ -19,4 +19,9 @@ struct RunConfig {
   std::function<void(const Snapshot&)> observe;
 };
 
+/// What every method checks before it runs (family run entries call it first): the scene
+/// (keys::validate of its declaration), cfl in (0, 1], resolution >= 2, and a method of this
+/// build whose equations are the scene's. Error naming the key or the method.
+void validate(const RunConfig& config);
+
 }  // namespace hydro

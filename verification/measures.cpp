@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <numbers>
+#include <unordered_map>
 
 #include "reference/references.hpp"
 #include "solver/ic/initial_state.hpp"
@@ -236,15 +237,15 @@ LineFit fit_line(std::span<const double> x, std::span<const double> y) {
 std::vector<Fit> fit_orders(const Case& c, std::span<const RunRecord> runs) {
   // Group the ok runs by everything but the resolution, in first-seen order.
   std::vector<std::pair<std::string, std::vector<const RunRecord*>>> groups;
+  std::unordered_map<std::string, std::size_t> group_of;
   for (const auto& r : runs) {
     if (r.status != Status::ok) continue;
     MethodChoice key = r.choice;
     key.resolution = 0;
     const std::string k = label(key);
-    auto it =
-        std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == k; });
-    if (it == groups.end()) it = groups.insert(groups.end(), {k, {}});
-    it->second.push_back(&r);
+    const auto [it, added] = group_of.emplace(k, groups.size());
+    if (added) groups.push_back({k, {}});
+    groups[it->second].second.push_back(&r);
   }
   std::vector<Fit> out;
   for (const auto& [k, members] : groups) {

@@ -253,21 +253,26 @@ void write_results(const std::filesystem::path& folder, const Case& c, const Res
   write_atomic(folder / "results.csv", results_csv(c, runs));
 }
 
-std::map<std::string, RunRecord> reusable_runs(const std::filesystem::path& path) {
+void write_run(const std::filesystem::path& case_folder, const RunRecord& run) {
+  const std::filesystem::path dir = case_folder / "runs";
+  std::filesystem::create_directories(dir);
+  write_atomic(dir / (run.id + ".json"), to_json(run).dump() + "\n");
+}
+
+std::map<std::string, RunRecord> reusable_runs(const std::filesystem::path& case_folder) {
   std::map<std::string, RunRecord> out;
-  std::ifstream in(path);
-  if (!in) return out;
-  json j;
-  try {
-    j = json::parse(in);
-    for (const auto& run : j.at("runs")) {
-      RunRecord r = record_from_json(run);
-      if (r.status == Status::failed) continue;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(case_folder / "runs", ec)) {
+    if (entry.path().extension() != ".json") continue;
+    std::ifstream in(entry.path());
+    try {
+      RunRecord r = record_from_json(json::parse(in));
+      if (r.status == Status::failed || r.id != entry.path().stem().string()) continue;
       r.reused = true;
       out.emplace(r.id, std::move(r));
+    } catch (const std::exception&) {
+      // unreadable: the run is done again
     }
-  } catch (const std::exception&) {
-    out.clear();  // unreadable: nothing is reused, everything runs again
   }
   return out;
 }

@@ -1,7 +1,10 @@
 #pragma once
-// Results files of a case (DESIGN.md keys): DIR/CASE/results.json and results.csv, written
-// atomically (temporary file + rename) so that a reader or an interrupted sweep never sees
-// half a file, and read back to reuse finished runs.
+// Results files of a case (DESIGN.md keys). Each finished run's record is written on its own,
+// DIR/CASE/runs/<id>.json beside its snapshot, as it finishes: a sweep's bookkeeping is one
+// small file per run, and an interrupted sweep keeps every finished run. DIR/CASE/results.json
+// and results.csv are the summary, assembled from the records with the fits and verdicts at
+// the end of a sweep. Every file is written atomically (temporary file + rename), so that a
+// reader or an interrupted sweep never sees half a file.
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -38,10 +41,12 @@ void write_results(const std::filesystem::path& folder, const Case& c, const Res
                    std::span<const RunRecord> runs, std::span<const Fit> fits,
                    std::span<const Verdict> verdicts);
 
-/// The runs of a previous results.json that can be reused (status ok or unstable; failed
-/// runs are software or input errors and run again), by id. Missing or unreadable file:
-/// none.
-std::map<std::string, RunRecord> reusable_runs(const std::filesystem::path& results_json);
+/// Writes the record of one finished run to `case_folder`/runs/<id>.json.
+void write_run(const std::filesystem::path& case_folder, const RunRecord& run);
+
+/// The runs recorded in `case_folder`/runs/ that can be reused (status ok or unstable; failed
+/// runs are software or input errors and run again), by id. Unreadable records: not reused.
+std::map<std::string, RunRecord> reusable_runs(const std::filesystem::path& case_folder);
 
 /// `git describe` of the source tree, or "unknown".
 std::string git_version();

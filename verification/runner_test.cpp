@@ -181,11 +181,12 @@ TEST(Verify, InterruptedSweepLosesNothingAndRerunsNothingFinished) {
   };
   std::ostringstream log;
   EXPECT_THROW(verify_case(c, options(out, 1), log, dying), Killed);
-  const auto saved = reusable_runs(out / c.name / "results.json");
+  const auto saved = reusable_runs(out / c.name);
   ASSERT_EQ(saved.size(), 2u);
   for (const auto& [id, r] : saved)
     EXPECT_TRUE(std::filesystem::exists(out / c.name / r.snapshot)) << r.snapshot;
-  EXPECT_FALSE(std::filesystem::exists(out / c.name / "results.json.tmp"));
+  for (const auto& e : std::filesystem::recursive_directory_iterator(out / c.name))
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
 
   calls = 0;
   const Scheme counting = [&](const RunConfig& cfg) {

@@ -141,6 +141,89 @@ bool make_report(const std::filesystem::path& folder, std::ostream& log) {
   return true;
 }
 
+namespace {
+
+/// The points of the sweep, the finished runs that can be reused and those still to run.
+struct Plan {
+  std::vector<SweepPoint> points;
+  std::vector<std::optional<RunRecord>> slots;  ///< per point: its record once there is one
+  std::vector<SweepPoint> pending;
+  std::vector<std::size_t> pending_slot;
+  std::size_t reused = 0;
+};
+
+Plan plan(const Case& c, const VerifyOptions& options, const std::filesystem::path& folder) {
+  Plan p;
+  p.points = expand(c, options.overrides);
+  const auto previous = options.fresh ? std::map<std::string, RunRecord>{} : reusable_runs(folder);
+  p.slots.resize(p.points.size());
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    if (const auto it = previous.find(p.points[i].id); it != previous.end()) {
+      p.slots[i] = it->second;
+      p.slots[i]->choice = p.points[i].choice;
+      ++p.reused;
+    } else {
+      p.pending.push_back(p.points[i]);
+      p.pending_slot.push_back(i);
+    }
+  }
+  return p;
+}
+
+/// Runs the pending points; each finished run's snapshot and record go to disk at once.
+void run_pending(const Case& c, const VerifyOptions& options, const std::filesystem::path& folder,
+                 const Scheme& scheme, Plan& p, std::ostream& log) {
+  Progress progress(log, p.pending.size(), options.live);
+  std::filesystem::create_directories(folder / "runs");
+  run_points(c, p.pending, scheme, options.jobs,
+             [&](std::size_t i, RunRecord& rec, const Snapshot& snap) {
+               if (options.snapshots && snap.size() > 0) {
+                 const std::string rel = "runs/" + rec.id + ".hdf5";
+                 io::write_snapshot(snap, folder / rel);
+                 rec.snapshot = rel;
+               }
+               write_run(folder, rec);  // last: its presence means the run is complete
+               p.slots[p.pending_slot[i]] = rec;
+               progress.finished(rec);
+             });
+}
+
+/// The runs that did not end ok, listed; 1 unless they are all allowed unstable runs.
+int report_bad_runs(const Case& c, const std::vector<RunRecord>& runs, std::ostream& log) {
+  std::size_t bad = 0;
+  for (const auto& r : runs)
+    if (r.status != Status::ok) {
+      if (bad++ == 0) log << "runs not ok:\n";
+      log << "  " << name_of(status_names, r.status) << ' ' << label(r.choice) << ": " << r.reason
+          << '\n';
+    }
+  if (bad == 0) return 0;
+  const bool only_unstable = std::all_of(
+      runs.begin(), runs.end(), [](const RunRecord& r) { return r.status != Status::failed; });
+  return c.expect.allow_unstable && only_unstable ? 0 : 1;
+}
+
+/// A simulation case: its sweep, then the summary (fits and verdicts once, at the end).
+void verify_sweep(const Case& c, const VerifyOptions& options, const std::filesystem::path& folder,
+                  const ResultsHeader& header, const Scheme& scheme, VerifyOutcome& outcome,
+                  std::ostream& log) {
+  Plan p = plan(c, options, folder);
+  outcome.reused = p.reused;
+  log << c.name << ": " << p.points.size() << " runs (" << p.reused << " reused from "
+      << (folder / "runs").string() << "), jobs "
+      << (options.jobs > 0 ? options.jobs : hardware_cores()) << '\n';
+  run_pending(c, options, folder, scheme, p, log);
+  outcome.ran = p.pending.size();
+  outcome.runs = finished(p.slots);
+  outcome.fits = fit_orders(c, outcome.runs);
+  outcome.verdicts = check_expectations(c, outcome.runs, outcome.fits);
+  write_results(folder, c, header, outcome.runs, outcome.fits, outcome.verdicts);
+  outcome.status = report_bad_runs(c, outcome.runs, log);
+  if (!outcome.fits.empty()) log << "fitted orders:\n" << fits_table(outcome.fits);
+}
+
+}  // namespace
+
 VerifyOutcome verify_case(const Case& input, const VerifyOptions& options, std::ostream& log,
                           const Scheme& scheme) {
   const std::filesystem::path folder = options.out / input.name;
@@ -165,63 +248,7 @@ VerifyOutcome verify_case(const Case& input, const VerifyOptions& options, std::
     write_atomic(folder / "results.json", checks_json(c, header, checks).dump(1) + "\n");
     log << checks.table;
   } else {
-    const std::vector<SweepPoint> points = expand(c, options.overrides);
-    const auto previous =
-        options.fresh ? std::map<std::string, RunRecord>{} : reusable_runs(folder / "results.json");
-    std::vector<std::optional<RunRecord>> slots(points.size());
-    std::vector<SweepPoint> pending;
-    std::vector<std::size_t> pending_slot;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      if (const auto it = previous.find(points[i].id); it != previous.end()) {
-        slots[i] = it->second;
-        slots[i]->choice = points[i].choice;
-        ++outcome.reused;
-      } else {
-        pending.push_back(points[i]);
-        pending_slot.push_back(i);
-      }
-    }
-    log << c.name << ": " << points.size() << " runs (" << outcome.reused << " reused from "
-        << (folder / "results.json").string() << "), jobs "
-        << (options.jobs > 0 ? options.jobs : hardware_cores()) << '\n';
-    auto write = [&] {
-      const auto runs = finished(slots);
-      const auto fits = fit_orders(c, runs);
-      write_results(folder, c, header, runs, fits, check_expectations(c, runs, fits));
-    };
-    write();
-    Progress progress(log, pending.size(), options.live);
-    std::filesystem::create_directories(folder / "runs");
-    run_points(c, pending, scheme, options.jobs,
-               [&](std::size_t i, RunRecord& rec, const Snapshot& snap) {
-                 if (options.snapshots && snap.size() > 0) {
-                   const std::string rel = "runs/" + rec.id + ".hdf5";
-                   io::write_snapshot(snap, folder / rel);
-                   rec.snapshot = rel;
-                 }
-                 slots[pending_slot[i]] = rec;
-                 write();
-                 progress.finished(rec);
-               });
-    outcome.ran = pending.size();
-    outcome.runs = finished(slots);
-    outcome.fits = fit_orders(c, outcome.runs);
-    outcome.verdicts = check_expectations(c, outcome.runs, outcome.fits);
-    write();
-    std::size_t bad = 0;
-    for (const auto& r : outcome.runs)
-      if (r.status != Status::ok) {
-        if (bad++ == 0) log << "runs not ok:\n";
-        log << "  " << name_of(status_names, r.status) << ' ' << label(r.choice) << ": " << r.reason
-            << '\n';
-      }
-    if (bad) {
-      const bool only_unstable =
-          std::all_of(outcome.runs.begin(), outcome.runs.end(),
-                      [](const RunRecord& r) { return r.status != Status::failed; });
-      if (!(c.expect.allow_unstable && only_unstable)) outcome.status = 1;
-    }
-    if (!outcome.fits.empty()) log << "fitted orders:\n" << fits_table(outcome.fits);
+    verify_sweep(c, options, folder, header, scheme, outcome, log);
   }
   for (const auto& v : outcome.verdicts) {
     log << (v.pass ? "PASS " : "FAIL ") << v.what;

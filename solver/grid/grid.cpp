@@ -346,30 +346,22 @@ RunResult run_advection(const RunConfig& config) {
   });
 }
 
-void validate(const RunConfig& config) {
+void validate_grid_run(const RunConfig& config) {
   check_family_method<Family>(config.choice);
+  validate(config);
   const Scene& s = config.scene;
-  const MethodChoice& m = config.choice;
-  if (!(m.cfl > 0 && m.cfl <= 1))
-    throw Error("grid: cfl must lie in (0, 1], got " + std::to_string(m.cfl));
-  if (m.resolution < 2)
-    throw Error("grid: resolution must be at least 2 cells, got " + std::to_string(m.resolution));
-  validate(s);
-  const bool advection = method_info(m.method).equations == Equations::advection;
-  if (advection != (equations_of(s.initial) == Equations::advection))
-    throw Error("grid: method '" + m.method + "' needs " +
-                (advection ? "an advection initial.type" : "a gas initial.type"));
-  if (advection && s.dimension != 1)
-    throw Error("grid: method '" + m.method + "' solves 1D advection; dimension is " +
-                std::to_string(s.dimension));
-  if (advection && s.sources.type != SourceType::none)
-    throw Error("grid: sources.type must be none for method '" + m.method + "'");
+  const std::string& method = config.choice.method;
+  if (method_info(method).equations != Equations::advection) return;
+  if (s.dimension != 1)
+    throw Error(method + ": solves 1D advection; dimension is " + std::to_string(s.dimension));
+  if (s.sources.type != SourceType::none)
+    throw Error(method + ": sources.type must be none for the advection equation");
 }
 
 }  // namespace
 
 RunResult Family::run(const RunConfig& config) {
-  validate(config);
+  validate_grid_run(config);
   if (method_info(config.choice.method).equations == Equations::advection)
     return run_advection(config);
   return kernels::with_dimension(config.scene.dimension,

@@ -17,9 +17,9 @@ extern template RunResult particles::run_in<meshless::Simulation, 3>(const RunCo
 namespace hydro::meshless {
 namespace {
 
-void validate(const RunConfig& config) {
+void validate_family_run(const RunConfig& config) {
   check_family_method<Family>(config.choice);
-  particles::validate_particle_run(config, config.choice.method);
+  particles::validate_particle_run(config);
   keys::validate(family_options<MeshlessOptions>(config.choice), "meshless", config.scene);
 }
 
@@ -54,7 +54,7 @@ void describe(const RunConfig& config, RunResult& result) {
 }
 
 RunResult Family::run(const RunConfig& config) {
-  validate(config);
+  validate_family_run(config);
   RunResult result = particles::run_in_dimension<Simulation>(config);
   describe(config, result);
   return result;

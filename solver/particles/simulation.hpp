@@ -21,10 +21,9 @@
 
 namespace hydro::particles {
 
-/// Checks what every particle method needs of a RunConfig (dimension, cfl, resolution, eta,
-/// gamma, t_end, box, boundaries periodic on both sides or neither, no advection IC); `method`
-/// prefixes the message.
-void validate_particle_run(const RunConfig& config, std::string_view method);
+/// Checks what every particle method needs of a RunConfig: what every method does (validate)
+/// and eta > 0, each axis periodic on both sides or neither.
+void validate_particle_run(const RunConfig& config);
 
 /// The driver options of a run (eta, threads).
 DriverOptions driver_options(const RunConfig& config);

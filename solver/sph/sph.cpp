@@ -19,9 +19,9 @@ extern template RunResult particles::run_in<sph::Simulation, 3>(const RunConfig&
 namespace hydro::sph {
 namespace {
 
-void validate(const RunConfig& config) {
+void validate_family_run(const RunConfig& config) {
   check_family_method<Family>(config.choice);
-  particles::validate_particle_run(config, "sph");
+  particles::validate_particle_run(config);
   keys::validate(family_options<SphOptions>(config.choice), "sph", config.scene);
 }
 
@@ -50,7 +50,7 @@ void describe(const RunConfig& config, RunResult& result) {
 }
 
 RunResult Family::run(const RunConfig& config) {
-  validate(config);
+  validate_family_run(config);
   RunResult result = particles::run_in_dimension<Simulation>(config);
   describe(config, result);
   return result;
