@@ -98,8 +98,12 @@ class Docs {
     common(d);
   }
   void check(bool, std::string_view, const std::string&) const {}
+  /// Computed defaults are assigned, so that the table shows them (for its example scene:
+  /// 3D, unit box, t_end 0.1).
   template <class T, class V>
-  void set_default(T&, const V&) const {}
+  void set_default(T& member, const V& value) const {
+    member = value;
+  }
   bool applies(bool) const { return true; }
   const Scene& scene() const { return scene_; }
 
@@ -173,6 +177,15 @@ class Docs {
   std::string when_;
 };
 
+/// f.template operator()<T>() for every alternative T of the variant V.
+template <class V, class F>
+void for_each_variant_alternative(F&& f) {
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (f.template operator()<std::variant_alternative_t<I, V>>(), ...);
+  }
+  (std::make_index_sequence<std::variant_size_v<V>>{});
+}
+
 /// The scene of the table: 3D, so that every axis's keys are listed.
 Scene doc_scene() {
   Scene s;
@@ -193,7 +206,7 @@ std::vector<KeyRow> make_table() {
   top.choice(type, case_type_names, {"type", "what the case measures"});
 
   Docs sim(rows, scene, "", "type = \"simulation\"");
-  Scene s = scene;
+  Scene s;  // the defaults; the table's scene is 3D
   s.keys(sim);
   std::optional<SeriesSpec> series;
   sim.table(series, {"series", "a measure at given times and its growth rate"});
@@ -260,6 +273,7 @@ const std::set<std::string>& documented_keys() {
 
 std::string key_table_text() {
   std::ostringstream os;
+  os << "# (defaults and ranges that depend on the scene are shown for a 3D unit box, t_end 0.1)\n";
   std::string when = "-";
   for (const KeyRow& r : key_table()) {
     if (r.when != when) {
@@ -268,6 +282,33 @@ std::string key_table_text() {
     }
     os << "# " << r.key << " = " << r.default_value << "  -- " << r.meaning << '\n';
   }
+  return os.str();
+}
+
+std::string names_text() {
+  std::ostringstream os;
+  os << "# methods (sweep.method): name  -- family; axes besides resolution and cfl; what\n";
+  for (const MethodInfo& m : methods()) {
+    std::string axes;
+    if (m.axes.kernel) axes += " kernel eta";
+    if (m.axes.riemann) axes += " riemann";
+    if (m.axes.limiter) axes += " limiter";
+    os << "# method: " << m.name << "  -- " << m.family << ";" << (axes.empty() ? " -" : axes)
+       << "; " << m.description
+       << (m.equations == Equations::advection ? " (advection equation)" : "") << '\n';
+  }
+  const auto list = [&](std::string_view kind, const auto& names) {
+    os << "# " << kind << ": " << joined(names) << '\n';
+  };
+  list("kernels (sweep.kernel)", kernels::names());
+  list("riemann solvers (sweep.riemann)", riemann::solver_names());
+  list("limiters (sweep.limiter)", reconstruction::limiter_names());
+  std::vector<std::string_view> scenes;
+  for_each_variant_alternative<InitialCondition>([&]<class T>() { scenes.push_back(T::name); });
+  list("scenes (initial.type)", scenes);
+  std::vector<std::string_view> references{"none", "converged-grid"};
+  for (std::string_view n : reference::reference_names()) references.push_back(n);
+  list("references (reference.type)", references);
   return os.str();
 }
 

@@ -24,4 +24,9 @@ const std::set<std::string>& documented_keys();
 /// key_table() as text: one "# key = default  -- meaning" line per key, grouped by condition.
 std::string key_table_text();
 
+/// The names a case can use, list by list: methods (with their family, the axes they use and
+/// their equations), kernels, Riemann solvers, limiters, scenes (initial.type) and
+/// references (reference.type), one "# kind: name  -- what" line each.
+std::string names_text();
+
 }  // namespace hydro::verification

@@ -7,54 +7,47 @@
 #include <iostream>
 
 #include "verification/case_file.hpp"
+#include "verification/key_table.hpp"
 #include "verification/program.hpp"
 #include "verification/verify.hpp"
 
-int main(int argc, char** argv) {
-  // GSL's default handler aborts and is not thread-safe to toggle: off once, for the whole
-  // process; every GSL call checks its returned status.
-  gsl_set_error_handler_off();
-  using namespace hydro::verification;
-  CLI::App app{"verify: sweep a case, compare with its reference, fit orders, check bounds",
-               "verify"};
+namespace {
+
+using namespace hydro::verification;
+
+/// The command line of verify.
+struct Command {
   bool list = false, quick = false, no_report = false, fresh = false, show = false;
   std::string case_name, kernels, methods, resolutions, eta, riemann, limiter, cfl;
   std::vector<std::string> sets;
   VerifyOptions options;
   std::string out = options.out.string();
-  app.add_flag("--list", list, "list the cases with their descriptions");
-  app.add_option("--case", case_name,
-                 "case name (in cases/), a family prefix (NAME-*), path of a case file, or all");
-  app.add_option("--kernels", kernels, "all or k1,k2 (replaces sweep.kernel)");
-  app.add_option("--methods", methods, "m1,m2 (replaces sweep.method)");
-  app.add_option("--resolutions", resolutions, "n1,n2 (replaces sweep.resolution)");
-  app.add_option("--eta", eta, "e1,e2 (replaces sweep.eta)");
-  app.add_option("--riemann", riemann, "all or r1,r2 (replaces sweep.riemann)");
-  app.add_option("--limiter", limiter, "all or l1,l2 (replaces sweep.limiter)");
-  app.add_option("--cfl", cfl, "c1,c2 (replaces sweep.cfl)");
-  app.add_option("--jobs", options.jobs, "concurrent runs (default: hardware cores)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--out", out, "output folder (default: verify-results)");
-  app.add_flag("--quick", quick, "use the case's [quick] sweep (for ctest)");
-  app.add_flag("--no-report", no_report, "do not run reports/make_report.py");
-  app.add_flag("--fresh", fresh, "rerun finished points too");
-  app.add_flag("--show", show, "print the fully resolved case and the key table, run nothing");
-  app.add_option("--set", sets, "override a case key: dotted.key=value (repeatable)");
-  int status = 0;
-  app.callback([&] {
-    if (list) {
-      for (const auto& f : list_cases(argv[0])) {
-        try {
-          const Case c = load_case(f);
-          std::cout << c.name << std::string(c.name.size() < 16 ? 16 - c.name.size() : 1, ' ')
-                    << c.description << '\n';
-        } catch (const hydro::Error& e) {
-          std::cout << f.stem().string() << "  (invalid: " << e.what() << ")\n";
-        }
-      }
-      return;
-    }
-    if (case_name.empty()) throw hydro::Error("give --list or --case NAME|all (see --help)");
+
+  void add_options(CLI::App& app) {
+    app.add_flag("--list", list, "list the cases with their descriptions");
+    app.add_option("--case", case_name,
+                   "case name (in cases/), a family prefix (NAME-*), path of a case file, or all");
+    app.add_option("--kernels", kernels, "all or k1,k2 (replaces sweep.kernel)");
+    app.add_option("--methods", methods, "m1,m2 (replaces sweep.method)");
+    app.add_option("--resolutions", resolutions, "n1,n2 (replaces sweep.resolution)");
+    app.add_option("--eta", eta, "e1,e2 (replaces sweep.eta)");
+    app.add_option("--riemann", riemann, "all or r1,r2 (replaces sweep.riemann)");
+    app.add_option("--limiter", limiter, "all or l1,l2 (replaces sweep.limiter)");
+    app.add_option("--cfl", cfl, "c1,c2 (replaces sweep.cfl)");
+    app.add_option("--jobs", options.jobs, "concurrent runs (default: hardware cores)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--out", out, "output folder (default: verify-results)");
+    app.add_flag("--quick", quick, "use the case's [quick] sweep (for ctest)");
+    app.add_flag("--no-report", no_report, "do not run reports/make_report.py");
+    app.add_flag("--fresh", fresh, "rerun finished points too");
+    app.add_flag("--show", show,
+                 "print the fully resolved case and the key table, run nothing (without --case: "
+                 "the key table and every name a case can use)");
+    app.add_option("--set", sets, "override a case key: dotted.key=value (repeatable)");
+  }
+
+  /// The options of verify_case from the command line.
+  void resolve_options(int argc, char** argv) {
     const std::pair<const char*, std::string*> axes[] = {
         {"--kernels", &kernels}, {"--methods", &methods}, {"--resolutions", &resolutions},
         {"--eta", &eta},         {"--riemann", &riemann}, {"--limiter", &limiter},
@@ -67,19 +60,45 @@ int main(int argc, char** argv) {
     options.fresh = fresh;
     options.live = isatty(STDERR_FILENO) != 0;
     for (int i = 0; i < argc; ++i) options.command += (i ? " " : "") + std::string(argv[i]);
-    std::vector<std::filesystem::path> files;
-    if (case_name == "all")
-      files = list_cases(argv[0]);
-    else
-      files = find_cases(case_name, argv[0]);  // a case, or the family NAME-*
+  }
+
+  /// Runs what the command line asks; returns the exit status of the cases (0 or 1).
+  int run(int argc, char** argv) {
+    if (list) {
+      for (const auto& f : list_cases(argv[0])) {
+        try {
+          const Case c = load_case(f);
+          std::cout << c.name << std::string(c.name.size() < 16 ? 16 - c.name.size() : 1, ' ')
+                    << c.description << '\n';
+        } catch (const hydro::Error& e) {
+          std::cout << f.stem().string() << "  (invalid: " << e.what() << ")\n";
+        }
+      }
+      return 0;
+    }
+    if (case_name.empty() && show) {
+      std::cout << "# every case key: default (\"required\" when none), meaning\n"
+                << key_table_text() << "\n# every name a case can use\n"
+                << names_text();
+      return 0;
+    }
+    if (case_name.empty())
+      throw hydro::Error("give --list, --show or --case NAME|all (see --help)");
+    resolve_options(argc, argv);
+    return run_cases(argv[0]);
+  }
+
+  int run_cases(const char* argv0) {
+    const std::vector<std::filesystem::path> files =
+        case_name == "all" ? list_cases(argv0) : find_cases(case_name, argv0);  // or NAME-*
     std::vector<Case> cases;
     for (const auto& f : files) cases.push_back(load_case(f, sets));  // all validated first
+    int status = 0;
     for (const auto& c : cases) {
-      if (show) {
+      if (show)
         std::cout << show_case(c);
-        continue;
-      }
-      if (verify_case(c, options, std::cerr).status != 0) status = 1;
+      else if (verify_case(c, options, std::cerr).status != 0)
+        status = 1;
     }
     // A family (--case NAME for NAME-*.toml): one page with the stability map of them all.
     const bool family = case_name != "all" && files.size() > 1;
@@ -88,6 +107,21 @@ int main(int argc, char** argv) {
       for (const auto& c : cases) names.push_back(c.name);
       make_family_report(options.out, case_name, names, std::cerr);
     }
-  });
+    return status;
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // GSL's default handler aborts and is not thread-safe to toggle: off once, for the whole
+  // process; every GSL call checks its returned status.
+  gsl_set_error_handler_off();
+  CLI::App app{"verify: sweep a case, compare with its reference, fit orders, check bounds",
+               "verify"};
+  Command command;
+  command.add_options(app);
+  int status = 0;
+  app.callback([&] { status = command.run(argc, argv); });
   return hydro::program::run(app, argc, argv, status);
 }
