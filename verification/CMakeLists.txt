@@ -50,6 +50,11 @@ hydro_command_test(hydro_riemann_time_not_positive 2
 hydro_command_test(hydro_riemann_unknown_solver 2 ARGS riemann ${sod} --solver roe
                    STDERR "^hydro: unknown riemann solver 'roe' \\(known: exact, hllc, trrs, tsrs\\)\n$")
 
+# The docs copy the case table, the names and the key table from the programs: current?
+add_test(NAME docs_current
+         COMMAND ${PROJECT_SOURCE_DIR}/ci/update-docs --check $<TARGET_FILE:verify>)
+set_tests_properties(docs_current PROPERTIES LABELS unit)
+
 # Bit-identity of final states: every run of the two sweeps below against the hashes in
 # tests/state_hashes.txt (a change of structure must not change them; after a deliberate
 # change of results, ci/record-state-hashes rewrites the file).
