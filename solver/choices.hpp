@@ -69,4 +69,19 @@ void for_each_choice(TypeList<Ts...>, F&& f) {
   (f.template operator()<Ts>(), ...);
 }
 
+/// Calls f.template operator()<Dim>() for dim in {1, 2, 3}; any other dimension is an Error.
+template <class F>
+decltype(auto) with_dimension(int dim, F&& f) {
+  switch (dim) {
+    case 1:
+      return f.template operator()<1>();
+    case 2:
+      return f.template operator()<2>();
+    case 3:
+      return f.template operator()<3>();
+    default:
+      throw Error("dimension " + std::to_string(dim) + " is not 1, 2 or 3");
+  }
+}
+
 }  // namespace hydro

@@ -3,7 +3,6 @@
 #include "verification/case_file.hpp"
 
 #include "solver/kernels/by_name.hpp"
-#include "solver/particles/smoothing_length.hpp"
 
 #include <gtest/gtest.h>
 

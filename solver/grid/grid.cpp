@@ -16,13 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "solver/choices.hpp"
 #include "solver/error.hpp"
 #include "solver/first_error.hpp"
 #include "solver/grid/advection.hpp"
 #include "solver/grid/euler.hpp"
 #include "solver/grid/sweep.hpp"
 #include "solver/ic/initial_state.hpp"
-#include "solver/kernels/registry.hpp"
 #include "solver/loop.hpp"
 #include "solver/sources/sources.hpp"
 
@@ -364,8 +364,7 @@ RunResult Family::run(const RunConfig& config) {
   validate_grid_run(config);
   if (method_info(config.choice.method).equations == Equations::advection)
     return run_advection(config);
-  return kernels::with_dimension(config.scene.dimension,
-                                 [&]<int D>() { return run_euler<D>(config); });
+  return with_dimension(config.scene.dimension, [&]<int D>() { return run_euler<D>(config); });
 }
 
 }  // namespace hydro::grid

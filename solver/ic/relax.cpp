@@ -352,7 +352,7 @@ RelaxReport relax(int dim, const std::array<double, 3>& box, std::vector<std::ar
   if (!rho) throw Error("relax: no target density given");
   check_options(options);
   const double mass = integrate(dim, box, rho, x.size()) / static_cast<double>(x.size());
-  return kernels::with_dimension(dim, [&]<int D>() {
+  return with_dimension(dim, [&]<int D>() {
     return kernels::with_kernel<D>(options.kernel, [&]<kernels::Kernel K>() {
       return Relaxation<K>(box, x, rho, options, mass).run();
     });

@@ -24,21 +24,6 @@ decltype(auto) with_kernel(std::string_view name, F&& f) {
   return with_choice(AllKernels::at<Dim>{}, name, "kernel", std::forward<F>(f));
 }
 
-/// Calls f.template operator()<Dim>() for dim in {1, 2, 3}; any other dimension is an Error.
-template <class F>
-decltype(auto) with_dimension(int dim, F&& f) {
-  switch (dim) {
-    case 1:
-      return f.template operator()<1>();
-    case 2:
-      return f.template operator()<2>();
-    case 3:
-      return f.template operator()<3>();
-    default:
-      throw Error("dimension " + std::to_string(dim) + " is not 1, 2 or 3");
-  }
-}
-
 /// with_kernel in the dimension `dim` (1, 2 or 3).
 template <class F>
 decltype(auto) with_kernel_in(std::string_view name, int dim, F&& f) {

@@ -44,7 +44,7 @@
 #include "solver/gas/ideal_gas.hpp"
 #include "solver/meshless/face_closure.hpp"
 #include "solver/meshless/options.hpp"
-#include "solver/particles/driver.hpp"
+#include "solver/particles/pair.hpp"
 #include "solver/particles/particles.hpp"
 #include "solver/reconstruction/limiters.hpp"
 #include "solver/riemann/riemann.hpp"

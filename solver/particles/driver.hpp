@@ -49,23 +49,11 @@
 #include "solver/particles/cell_grid.hpp"
 #include "solver/particles/ghosts.hpp"
 #include "solver/particles/neighbour_lists.hpp"
+#include "solver/particles/pair.hpp"
 #include "solver/particles/particles.hpp"
 #include "solver/particles/smoothing_length.hpp"
 
 namespace hydro::particles {
-
-/// What a pair function is given: the pair, its separation at the minimum image and the
-/// kernel values at both smoothing lengths (H = Gamma h, Dehnen & Aly convention).
-template <int Dim>
-struct Pair {
-  std::size_t i = 0, j = 0;
-  Vec<Dim> dx = Vec<Dim>::Zero();  ///< x_i - x_j
-  double r = 0;                    ///< |dx|
-  double h_i = 0, h_j = 0;
-  double W_i = 0, dW_i = 0;  ///< W(r, h_i), dW/dr(r, h_i)
-  double W_j = 0, dW_j = 0;  ///< W(r, h_j), dW/dr(r, h_j) (force pass; zero otherwise)
-  double dWdh_i = 0;         ///< dW/dh(r, h_i) (density pass; zero otherwise)
-};
 
 /// The phases of a particle scheme (SWIFT's hydro.h / hydro_iact.h, checked by the compiler).
 /// `Sum` types are per-particle accumulators that the driver value-initialises, hands to the

@@ -17,7 +17,7 @@ RunResult run_in(const RunConfig& config) {
 /// run_in<Simulation, D> for the scene's dimension D (1, 2 or 3; Error otherwise).
 template <template <class> class Simulation>
 RunResult run_in_dimension(const RunConfig& config) {
-  return kernels::with_dimension(config.scene.dimension,
+  return with_dimension(config.scene.dimension,
                                  [&]<int D>() { return run_in<Simulation, D>(config); });
 }
 

@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "solver/gas/ideal_gas.hpp"
-#include "solver/particles/driver.hpp"
+#include "solver/particles/pair.hpp"
 #include "solver/particles/particles.hpp"
 #include "solver/sph/options.hpp"
 
