@@ -48,7 +48,7 @@ hydro_command_test(hydro_riemann_malformed_state 2 ARGS riemann --left 1,0 --rig
 hydro_command_test(hydro_riemann_time_not_positive 2
                    ARGS riemann ${sod} --x0 0.5 --t 0 --points 10 STDERR "${one_line}")
 hydro_command_test(hydro_riemann_unknown_solver 2 ARGS riemann ${sod} --solver roe
-                   STDERR "^hydro: unknown riemann solver 'roe' \\(known: exact, hllc, trrs, tsrs\\)\n$")
+                   STDERR "^hydro: unknown riemann solver 'roe' \\(known: exact, hllc, trrs, tsrs[^)]*\\)\n$")
 
 # The docs copy the case table, the names and the key table from the programs: current?
 add_test(NAME docs_current

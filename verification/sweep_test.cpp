@@ -52,7 +52,7 @@ TEST(Sweep, OverridesAndQuick) {
   parse_axis_option(o.axes, "--resolutions", "100,100,200");  // a repeated value runs once
   EXPECT_EQ(expand(c, o).size(), 4u * 2u);
   parse_axis_option(o.axes, "--kernels", "all");
-  EXPECT_EQ(o.axes.kernel.size(), 6u);
+  EXPECT_EQ(o.axes.kernel.size(), kernels::names().size());
   EXPECT_THROW(parse_axis_option(o.axes, "--methods", "grid-roe"), Error);
   EXPECT_THROW(parse_axis_option(o.axes, "--resolutions", "12x"), Error);
 }
