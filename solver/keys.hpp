@@ -58,6 +58,10 @@ struct Range {
   std::string text() const;
 };
 
+/// x as TOML writes a float: the shortest text that reads back as x, with ".0" when it would
+/// read as an integer ("1.0", "0.5", "1e-06").
+std::string number_text(double x);
+
 /// One key as a struct declares it.
 struct Key {
   std::string_view name;

@@ -1,6 +1,5 @@
 #include "verification/case_reader.hpp"
 
-#include <charconv>
 #include <map>
 #include <sstream>
 
@@ -11,14 +10,6 @@ std::string where(const Value& v, const std::string& file) {
   if (loc.file_name() == "--set") return "--set";
   if (loc.file_name() == "unknown file" || loc.file_name().empty()) return file;
   return loc.file_name() + ":" + std::to_string(loc.line());
-}
-
-std::string number_text(double x) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  std::string s(buf, r.ptr);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
 }
 
 std::string text_of(const Value& v) {

@@ -30,8 +30,7 @@ using Value = toml::value;
 
 /// "FILE:LINE" of a value, or "--set" for command-line overrides.
 std::string where(const Value& v, const std::string& file);
-/// A number as TOML writes a float ("1.0", "0.25", "1e-06").
-std::string number_text(double x);
+using keys::number_text;
 /// A value as inline TOML text.
 std::string text_of(const Value& v);
 std::string type_name(const Value& v);

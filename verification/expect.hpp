@@ -54,12 +54,11 @@ void field_key(K& k, Field& field, const ExpectContext& c) {
           "field is not in compare.fields");
 }
 
-/// [[expect.order]]: bounds on a fitted convergence order.
-struct OrderBound {
+/// What the bounds on an error norm share: the runs or fits they select, the field and norm.
+struct NormBound {
   Selector select;
   Field field = Field::rho;
   Norm norm = Norm::L1;
-  std::optional<double> min, max;
   const ExpectContext* context = nullptr;
 
   template <class K>
@@ -67,6 +66,16 @@ struct OrderBound {
     select.keys(k, *context);
     field_key(k, field, *context);
     k.choice(norm, norm_names, {"norm", "the norm"});
+  }
+};
+
+/// [[expect.order]]: bounds on a fitted convergence order.
+struct OrderBound : NormBound {
+  std::optional<double> min, max;
+
+  template <class K>
+  void keys(K& k) {
+    NormBound::keys(k);
     k.real(min, {"min", "lowest acceptable order", {}, false, "<none>"});
     k.real(max, {"max", "highest acceptable order", {}, false, "<none>"});
     k.check(min || max, "min", "an order bound needs min or max");
@@ -74,19 +83,13 @@ struct OrderBound {
 };
 
 /// [[expect.error]]: an upper bound on an error norm at one resolution (default: finest).
-struct ErrorBound {
-  Selector select;
-  Field field = Field::rho;
-  Norm norm = Norm::L1;
+struct ErrorBound : NormBound {
   std::optional<int> resolution;
   double max = 0;
-  const ExpectContext* context = nullptr;
 
   template <class K>
   void keys(K& k) {
-    select.keys(k, *context);
-    field_key(k, field, *context);
-    k.choice(norm, norm_names, {"norm", "the norm"});
+    NormBound::keys(k);
     k.integer(resolution, {"resolution", "resolution the bound applies to", range::in(2, 1e8),
                            false, "<finest swept>"});
     k.real(max, {"max", "largest acceptable error", range::positive(), true});

@@ -1,6 +1,5 @@
 #include "verification/key_table.hpp"
 
-#include <charconv>
 #include <sstream>
 #include <type_traits>
 #include <variant>
@@ -11,13 +10,7 @@
 namespace hydro::verification {
 namespace {
 
-std::string number(double x) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  std::string s(buf, r.ptr);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
-}
+using keys::number_text;
 
 /// The visitor of solver/keys.hpp that writes a row per key (every branch taken).
 class Docs {
@@ -42,7 +35,7 @@ class Docs {
   void choice(const T& v, const Names& names, const keys::Key& key) {
     add(key, name_text(v, names), names_of_list(names));
   }
-  void point(const Point& v, const keys::Key& key) { add(key, "[" + number(v[0]) + ", ...]"); }
+  void point(const Point& v, const keys::Key& key) { add(key, "[" + number_text(v[0]) + ", ...]"); }
   template <class T>
   void interval(const T& v, const keys::Key& key) {
     add(key, text(v));
@@ -130,7 +123,7 @@ class Docs {
     rows_.push_back({k, when_, shown, meaning});
   }
 
-  static std::string text(double x) { return number(x); }
+  static std::string text(double x) { return number_text(x); }
   template <class T>
   requires std::is_integral_v<T>
   static std::string text(T n) { return std::to_string(n); }
@@ -140,7 +133,7 @@ class Docs {
     return v ? text(*v) : "";
   }
   static std::string text(const std::array<double, 2>& a) {
-    return "[" + number(a[0]) + ", " + number(a[1]) + "]";
+    return "[" + number_text(a[0]) + ", " + number_text(a[1]) + "]";
   }
   template <class E, std::size_t N>
   static std::string name_text(E e, const NameTable<E, N>& names) {

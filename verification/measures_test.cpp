@@ -141,8 +141,8 @@ TEST(Fits, OrdersFromRunsAndExpectations) {
   EXPECT_NEAR(fits[2].order, 0.0, 1e-12);
   EXPECT_EQ(fits[0].points, 4);
   c.sweep.method = {"grid-godunov", "grid-muscl"};
-  c.expect.order.push_back({{}, Field::rho, Norm::L1, 1.6, std::nullopt});
-  c.expect.order.push_back({{}, Field::rho, Norm::L2, 0.9, 1.1});
+  c.expect.order.push_back({{{}, Field::rho, Norm::L1}, 1.6, std::nullopt});
+  c.expect.order.push_back({{{}, Field::rho, Norm::L2}, 0.9, 1.1});
   ErrorBound linf;
   linf.select.method = "grid-godunov";
   linf.norm = Norm::Linf;
