@@ -38,7 +38,9 @@ RunResult run_method(const RunConfig& config) {
   const std::string_view family = method_info(config.choice.method).family;
   RunResult result;
   for_each_family([&]<class F>() {
-    if (F::name == family) result = F::run(config);
+    if (F::name != family) return;
+    check_memory(config, F::bytes_per_element);
+    result = F::run(config);
   });
   return result;
 }

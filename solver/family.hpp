@@ -5,6 +5,9 @@
 //                                                   options ([sph], [meshless])
 //   static constexpr std::string_view description;
 //   static constexpr std::array<MethodInfo, N> methods;  its methods (methods.hpp)
+//   static constexpr std::array<double, 3> bytes_per_element;  peak memory per cell or
+//                                                   particle in 1D, 2D, 3D, measured: the
+//                                                   runner refuses a run that would not fit
 //   using Options = ...;                            a struct with keys(k) (solver/keys.hpp);
 //                                                   NoOptions when it has none
 //   static RunResult run(const RunConfig& config);  runs config.choice.method, one of its

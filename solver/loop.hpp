@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 #include "solver/error.hpp"
+#include "solver/interrupt.hpp"
 #include "solver/result.hpp"
 #include "solver/run_config.hpp"
 
@@ -43,7 +44,8 @@ inline void stop_run(RunResult& result, Status status, const std::string& what, 
 /// output times, where it shows the state to config.observe), checking the limits before and
 /// the stability after every step: a NumericalFailure or a step below limits.min_dt_fraction
 /// of the first is status unstable, an exceeded max_steps or wall_seconds is status failed;
-/// the reason names `method` and says "at step N, t = T". `sim` supplies start() (the state
+/// the reason names `method` and says "at step N, t = T"; a requested stop throws Interrupted
+/// (solver/interrupt.hpp) between steps. `sim` supplies start() (the state
 /// at t = 0), time_step(), step(t, dt), size() (its elements) and snapshot(t), and may add
 /// check_final() (the state at the end, which no further step checks).
 template <class Sim>
@@ -58,6 +60,7 @@ RunResult run_loop(const RunConfig& config, Sim& sim, std::string_view method) {
     sim.start();
     observe_outputs(config, t, observed, [&] { return sim.snapshot(t); });
     while (t < config.scene.t_end) {
+      throw_if_interrupted();
       if (steps >= config.limits.max_steps) {
         stop_run(result, Status::failed,
                  "max_steps " + std::to_string(config.limits.max_steps) + " reached", steps, t);
@@ -71,7 +74,19 @@ RunResult run_loop(const RunConfig& config, Sim& sim, std::string_view method) {
         break;
       }
       const double dt_cfl = sim.time_step();
-      if (steps == 0) first_dt = dt_cfl;
+      if (steps == 0) {
+        first_dt = dt_cfl;
+        // t_end / dt predicts the steps: a run that cannot finish within max_steps stops now.
+        const double predicted = (config.scene.t_end - t) / dt_cfl;
+        if (predicted > static_cast<double>(config.limits.max_steps)) {
+          std::ostringstream why;
+          why.precision(3);
+          why << "needs about " << predicted << " steps (t_end / first dt " << dt_cfl
+              << "), more than limits.max_steps = " << config.limits.max_steps;
+          stop_run(result, Status::failed, why.str(), steps, t);
+          break;
+        }
+      }
       if (!(dt_cfl >= config.limits.min_dt_fraction * first_dt)) {
         std::ostringstream why;
         why.precision(6);

@@ -28,15 +28,24 @@ struct RunLimits {
   long max_steps = 10'000'000;
   double wall_seconds = 600;
   double min_dt_fraction = 1e-8;  ///< dt below this fraction of the first dt is a collapse
+  double memory_mb = 0;           ///< estimated peak memory of a run; 0: half the machine's
 
   template <class K>
   void keys(K& k) {
     k.real(wall_seconds,
            {"wall_seconds", "per run: wall time after which it fails", range::positive()});
-    k.integer(max_steps, {"max_steps", "per run: steps after which it fails", range::at_least(1)});
+    k.integer(max_steps, {"max_steps",
+                          "per run: steps after which it fails (a run whose first step "
+                          "predicts more fails at once)",
+                          range::at_least(1)});
     k.real(min_dt_fraction,
            {"min_dt_fraction", "per run: dt below this times the first dt = collapse",
             range::in_open(0, 1)});
+    k.real(memory_mb,
+           {"memory_mb",
+            "per run: refuse to start when its estimated memory exceeds this many MB (0: half "
+            "the machine's memory)",
+            range::at_least(0)});
   }
 };
 

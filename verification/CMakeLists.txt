@@ -50,6 +50,19 @@ hydro_command_test(hydro_riemann_time_not_positive 2
 hydro_command_test(hydro_riemann_unknown_solver 2 ARGS riemann ${sod} --solver roe
                    STDERR "^hydro: unknown riemann solver 'roe' \\(known: exact, hllc, trrs, tsrs[^)]*\\)\n$")
 
+# Every bad input of testdata/ through its program: the documented exit status and one line
+# naming the file, line and key (tests/check_bad_inputs.py says how each is run).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME bad_inputs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_bad_inputs.py
+                 --bin $<TARGET_FILE_DIR:verify> ${CMAKE_CURRENT_SOURCE_DIR}/testdata)
+set_tests_properties(bad_inputs PROPERTIES LABELS unit)
+# Two processes on one folder, kill -9, SIGINT, SIGTERM and a full disk mid-sweep lose nothing.
+add_test(NAME verify_disturbed
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_interruptions.py
+                 $<TARGET_FILE:verify>)
+set_tests_properties(verify_disturbed PROPERTIES LABELS unit)
+
 # The docs copy the case table, the names and the key table from the programs: current?
 add_test(NAME docs_current
          COMMAND ${PROJECT_SOURCE_DIR}/ci/update-docs --check $<TARGET_FILE:verify>)
@@ -87,3 +100,8 @@ foreach(case_file ${case_files})
            COMMAND verify --case ${case_file} --no-report --fresh --out ${PROJECT_BINARY_DIR}/verify-full)
   set_tests_properties(verify_full_${case} PROPERTIES LABELS full RUN_SERIAL TRUE)
 endforeach()
+
+# libFuzzer targets of the case loader, --set, the snapshot and ASCII IC readers and hydro riemann.
+if(HYDRO_FUZZ)
+  add_subdirectory(fuzz)
+endif()

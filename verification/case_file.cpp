@@ -1,12 +1,15 @@
 #include "verification/case_file.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <fstream>
 #include <sstream>
 #include <toml.hpp>
 
 #include "solver/families.hpp"
 #include "verification/case_reader.hpp"
 #include "verification/key_table.hpp"
+#include "verification/toml_limits.hpp"
 
 namespace hydro::verification {
 
@@ -18,6 +21,7 @@ void apply_set(Value& root, const std::string& set) {
   if (eq == std::string::npos || eq == 0)
     throw Error("--set '" + set + "': expected dotted.key=value");
   const std::string key = set.substr(0, eq), text = set.substr(eq + 1);
+  if (too_deep(text)) throw Error("--set: key '" + key + "': " + too_deep_message());
   Value value;
   try {
     std::istringstream is("v = " + text);
@@ -47,6 +51,15 @@ void apply_set(Value& root, const std::string& set) {
     t = &table[part];
     start = dot + 1;
   }
+}
+
+/// A case name is a folder name under --out: [A-Za-z0-9._-]+, not "." or "..".
+bool is_case_name(const std::string& name) {
+  const auto allowed = [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_' || ch == '-';
+  };
+  return !name.empty() && name != "." && name != ".." &&
+         std::all_of(name.begin(), name.end(), allowed);
 }
 
 /// The first line of a toml11 message, without its "[error]" prefix.
@@ -89,9 +102,11 @@ void read_reference(Reader& root, Case& c) {
 }
 
 /// The method tables of [sweep] or [quick] (`section`): each names a method of `methods` and
-/// gives only axes that method uses.
+/// gives only axes that method uses. When `methods` came from --set, the tables of the methods
+/// it leaves out are checked and dropped (as --methods does), not an error.
 std::map<std::string, SweepAxes> read_method_axes(Reader& t, const std::string& section,
-                                                  const std::vector<std::string>& methods) {
+                                                  const std::vector<std::string>& methods,
+                                                  bool methods_set) {
   std::map<std::string, SweepAxes> out;
   for (const auto& [k, v] : t.value().as_table()) {
     if (!v.is_table()) continue;
@@ -100,14 +115,14 @@ std::map<std::string, SweepAxes> read_method_axes(Reader& t, const std::string& 
       t.fail(v, k,
              "unknown method '" + k + "' (known: " + joined(known) + ") (a table in [" + section +
                  "] names a method)");
-    if (std::find(methods.begin(), methods.end(), k) == methods.end())
-      t.fail(v, k, "names a method that sweep.method does not contain");
+    const bool listed = std::find(methods.begin(), methods.end(), k) != methods.end();
+    if (!listed && !methods_set) t.fail(v, k, "names a method that sweep.method does not contain");
     SweepAxes axes;
     axes.overrides = true;
     axes.of = &method_info(k);
     Reader mt = t.sub_reader({k, ""});
     axes.keys(mt);
-    out[k] = axes;
+    if (listed) out[k] = axes;
   }
   return out;
 }
@@ -116,12 +131,14 @@ std::map<std::string, SweepAxes> read_method_axes(Reader& t, const std::string& 
 void read_sweep(Reader& root, Case& c) {
   Reader sweep = root.sub_reader({"sweep", "", {}, true});
   c.sweep.keys(sweep);
-  c.sweep_of = read_method_axes(sweep, "sweep", c.sweep.method);
+  const Value* method = sweep.present("method");
+  const bool methods_set = method && where(*method, root.context().file) == "--set";
+  c.sweep_of = read_method_axes(sweep, "sweep", c.sweep.method, methods_set);
   if (!root.has("quick")) return;
   Reader quick = root.sub_reader({"quick", ""});
   c.quick.overrides = true;
   c.quick.keys(quick);
-  c.quick_of = read_method_axes(quick, "quick", c.sweep.method);
+  c.quick_of = read_method_axes(quick, "quick", c.sweep.method, methods_set);
 }
 
 void read_simulation(Reader& root, Case& c) {
@@ -156,9 +173,20 @@ std::vector<std::string_view> ConvergedGridSpec::grid_euler_methods() {
 Case load_case(const std::filesystem::path& path, const std::vector<std::string>& sets) {
   const std::string file = path.string();
   if (!std::filesystem::is_regular_file(path)) throw Error(file + ": no such case file");
+  std::ifstream in(path, std::ios::binary);
+  std::string text(max_case_file_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw Error(file + ": cannot read");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > max_case_file_bytes)
+    throw Error(file + ": larger than " + std::to_string(max_case_file_bytes) + " bytes");
+  if (const auto deep = too_deep(text))
+    throw Error(file + ":" + std::to_string(deep->line) + ": key '" + deep->key +
+                "': " + too_deep_message());
   Value root;
   try {
-    root = toml::parse(path);
+    std::istringstream is(text);
+    root = toml::parse(is, file);
   } catch (const toml::syntax_error& e) {
     throw Error(file + ":" + std::to_string(e.location().line()) +
                 ": malformed TOML: " + first_line(e.what()));
@@ -175,6 +203,8 @@ Case load_case(const std::filesystem::path& path, const std::vector<std::string>
   c.file = path;
   c.name = path.stem().string();
   t.text(c.name, {"name", ""});
+  t.check(is_case_name(c.name), "name",
+          "'" + c.name + "' is not a case name (letters, digits, '.', '_', '-'; not . or ..)");
   t.text(c.description, {"description", ""});
   t.choice(c.type, case_type_names, {"type", "", {}, false, {}, "case type"});
   switch (c.type) {
@@ -230,6 +260,9 @@ std::filesystem::path find_case(const std::string& name_or_path,
                                 const std::filesystem::path& argv0) {
   const std::filesystem::path p(name_or_path);
   if (std::filesystem::is_regular_file(p)) return p;
+  if (std::filesystem::is_directory(p)) throw Error(name_or_path + ": a folder, not a case file");
+  if (name_or_path.find('/') != std::string::npos || p.extension() == ".toml")
+    throw Error(name_or_path + ": no such case file");
   for (const auto& folder : case_folders(argv0))
     if (std::filesystem::is_regular_file(folder / (name_or_path + ".toml")))
       return folder / (name_or_path + ".toml");

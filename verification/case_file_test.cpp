@@ -1,5 +1,6 @@
-// Case validation: every broken file of testdata/ gives exactly the one-line message its first
-// line announces (FILE:LINE: key 'a.b': what), and --set is validated like the file.
+// Case validation in the library: defaults, method tables, --set validated like the file, the
+// limits on size and nesting. The bad inputs of testdata/ run through the programs in
+// tests/check_bad_inputs.py.
 #include "verification/case_file.hpp"
 #include "solver/families.hpp"
 #include "verification/sweep.hpp"
@@ -60,27 +61,6 @@ TEST(CaseFile, MethodTablesGiveOneMethodItsOwnAxes) {
   EXPECT_NE(shown.find("quick.sph.resolution = [4]\n"), std::string::npos);
 }
 
-TEST(CaseFile, EveryBrokenFileGivesItsMessage) {
-  int checked = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(testdata)) {
-    if (entry.path().filename() == "valid.toml") continue;
-    std::ifstream in(entry.path());
-    std::string first;
-    std::getline(in, first);
-    const std::string tag = "# expect: ";
-    ASSERT_TRUE(first.starts_with(tag)) << entry.path();
-    const std::string expected = entry.path().string() + first.substr(tag.size());
-    const std::string got = message_of(entry.path());
-    if (expected.ends_with(' '))
-      EXPECT_TRUE(got.starts_with(expected)) << got;
-    else
-      EXPECT_EQ(got, expected);
-    EXPECT_EQ(got.find('\n'), std::string::npos) << "one line: " << got;
-    ++checked;
-  }
-  EXPECT_GE(checked, 10);
-}
-
 TEST(CaseFile, SetOverridesAndIsValidated) {
   const auto file = testdata / "valid.toml";
   const Case c = load_case(file, {"initial.left.rho=2", "sweep.method=grid-waf", "sweep.cfl=0.5"});
@@ -94,6 +74,28 @@ TEST(CaseFile, SetOverridesAndIsValidated) {
             "vanleer, mc)");
   EXPECT_EQ(message_of(file, {"initial.colour=1"}), "--set: key 'initial.colour': unknown key");
   EXPECT_EQ(message_of(file, {"novalue"}), "--set 'novalue': expected dotted.key=value");
+}
+
+TEST(CaseFile, OversizedFileIsRefusedBeforeParsing) {
+  const auto file = std::filesystem::path(HYDRO_BINARY_DIR) / "case_file_test_large.toml";
+  std::ofstream(file) << "# " << std::string(1 << 20, 'x') << '\n';
+  EXPECT_EQ(message_of(file), file.string() + ": larger than 1048576 bytes");
+}
+
+TEST(CaseFile, MethodListFromSetDropsTheTablesOfTheMethodsItLeavesOut) {
+  const auto file = std::filesystem::path(HYDRO_BINARY_DIR) / "case_file_test_tables.toml";
+  std::ofstream(file) << "dimension = 1\nt_end = 0.1\nboundary = \"transmissive\"\n"
+                         "[initial]\ntype = \"riemann\"\nleft = { rho = 1.0, p = 1.0 }\n"
+                         "right = { rho = 0.125, p = 0.1 }\n[reference]\ntype = \"exact-riemann\"\n"
+                         "[sweep]\nresolution = [16]\nmethod = [\"sph\", \"mfv\"]\n"
+                         "[sweep.mfv]\nresolution = [8]\n";
+  const Case c = load_case(file, {R"(sweep.method=["sph", "mfm"])"});
+  EXPECT_EQ(c.sweep.method, (std::vector<std::string>{"sph", "mfm"}));
+  EXPECT_EQ(c.sweep_of.count("mfv"), 0u);
+  // The dropped table is still checked against its method.
+  std::ofstream(file, std::ios::app) << "kernel = [\"gaussian\"]\n";
+  EXPECT_NE(message_of(file, {"sweep.method=sph"}).find("key 'sweep.mfv.kernel': unknown kernel"),
+            std::string::npos);
 }
 
 TEST(CaseFile, FactoryReferenceTakesTheSceneAndTheInitialConditionsParameters) {

@@ -154,7 +154,10 @@ void Reader::boundary(std::array<std::array<Boundary, 2>, 3>& v, const keys::Key
 }
 
 double Reader::real_of(const Value& v, std::string_view k) const {
-  if (v.is_floating()) return v.as_floating();
+  if (v.is_floating()) {
+    if (!std::isfinite(v.as_floating())) fail(v, k, "value " + text_of(v) + " is not finite");
+    return v.as_floating();
+  }
   if (v.is_integer()) return static_cast<double>(v.as_integer());
   fail(v, k, "expected a number, got " + type_name(v));
 }

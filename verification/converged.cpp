@@ -95,7 +95,7 @@ std::shared_ptr<const ConvergedRun> converged_reference(const Case& c,
             n.at("L1").get<double>(), n.at("L2").get<double>(), n.at("Linf").get<double>()};
       run->series = series_of(j.at("series"));
       if (j.at("growth_rate").is_number()) run->growth_rate = j.at("growth_rate").get<double>();
-      if (keep_final) run->final = io::read_snapshot(state);
+      if (keep_final) run->final = io::read_snapshot(state, io::Needs::state);
       run->cached = true;
       log << "reference: " << label(run->choice) << " from " << meta.string() << '\n';
       return run;
@@ -138,7 +138,7 @@ std::shared_ptr<const ConvergedRun> converged_reference(const Case& c,
 
   std::filesystem::create_directories(dir);
   if (keep_final) io::write_snapshot(run->final, state);
-  write_atomic(meta, to_json(*run).dump(1) + "\n");  // last: its presence means complete
+  io::write_atomic(meta, to_json(*run).dump(1) + "\n");  // last: its presence means complete
   log << "reference: " << fine.cpu_s << " + " << coarse.cpu_s << " CPU s\n";
   return run;
 }

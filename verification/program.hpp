@@ -1,6 +1,8 @@
 #pragma once
 // The one place where the programs turn errors into exit statuses: 0 success, 1 a run or an
-// expectation failed (returned by the command), 2 bad usage or bad input (one line on stderr).
+// expectation failed (returned by the command), 2 bad usage or bad input, 3 the environment
+// failed (a folder not writable, a full disk, no memory), 128 + N stopped by signal N (130
+// SIGINT, 143 SIGTERM); all but 0 and 1 with one line on stderr. Nothing escapes as an abort.
 #include <CLI/CLI.hpp>
 
 namespace hydro::program {

@@ -12,19 +12,6 @@ namespace hydro::verification {
 
 using nlohmann::json;
 
-void write_atomic(const std::filesystem::path& path, const std::string& content) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.flush();
-    if (!out) throw Error(tmp.string() + ": cannot write");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error(path.string() + ": cannot rename from " + tmp.string() + ": " + ec.message());
-}
-
 namespace {
 
 json number(double x) {
@@ -249,14 +236,15 @@ void write_results(const std::filesystem::path& folder, const Case& c, const Res
                    std::span<const RunRecord> runs, std::span<const Fit> fits,
                    std::span<const Verdict> verdicts) {
   std::filesystem::create_directories(folder);
-  write_atomic(folder / "results.json", results_json(c, h, runs, fits, verdicts).dump(1) + "\n");
-  write_atomic(folder / "results.csv", results_csv(c, runs));
+  io::write_atomic(folder / "results.json",
+                   results_json(c, h, runs, fits, verdicts).dump(1) + "\n");
+  io::write_atomic(folder / "results.csv", results_csv(c, runs));
 }
 
 void write_run(const std::filesystem::path& case_folder, const RunRecord& run) {
   const std::filesystem::path dir = case_folder / "runs";
   std::filesystem::create_directories(dir);
-  write_atomic(dir / (run.id + ".json"), to_json(run).dump() + "\n");
+  io::write_atomic(dir / (run.id + ".json"), to_json(run).dump() + "\n");
 }
 
 std::map<std::string, RunRecord> reusable_runs(const std::filesystem::path& case_folder) {

@@ -11,12 +11,10 @@
 #include <span>
 #include <string>
 
+#include "solver/io/atomic_file.hpp"
 #include "verification/measures.hpp"
 
 namespace hydro::verification {
-
-/// Writes `content` to `path` through `path`.tmp and a rename. Throws Error on failure.
-void write_atomic(const std::filesystem::path& path, const std::string& content);
 
 nlohmann::json to_json(const RunRecord& r);
 /// The record of a results.json run entry. Throws Error on a malformed entry.

@@ -1,17 +1,16 @@
 // `hydro riemann`: one Riemann problem of an ideal gas, solved by a solver chosen by name
 // (the seed's Riemann mode, main-riemann.c).
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <vector>
 
 #include "solver/error.hpp"
 #include "solver/riemann/riemann.hpp"
 #include "verification/commands.hpp"
+#include "verification/riemann_state_text.hpp"
 
 namespace hydro::commands {
 namespace {
@@ -22,31 +21,6 @@ struct RiemannOptions {
   std::string solver = "exact";
   std::string x0, t, points, xmin, xmax;  ///< empty: not given
 };
-
-/// The whole of `text` as a finite double; `what` names the option for the message.
-double parse_number(const std::string& text, const std::string& what) {
-  double value = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value))
-    throw Error("riemann: " + what + ": '" + text + "' is not a finite number");
-  return value;
-}
-
-/// A state written RHO,U,P.
-riemann::State parse_state(const std::string& text, const std::string& what) {
-  std::vector<std::string> parts{""};
-  for (char c : text) {
-    if (c == ',')
-      parts.emplace_back();
-    else
-      parts.back() += c;
-  }
-  if (parts.size() != 3)
-    throw Error("riemann: " + what + ": '" + text + "' is not RHO,U,P (three numbers)");
-  return {parse_number(parts[0], what + " density"), parse_number(parts[1], what + " velocity"),
-          parse_number(parts[2], what + " pressure")};
-}
 
 std::string_view wave_name(riemann::Wave w) {
   switch (w) {
@@ -140,14 +114,10 @@ void add_riemann(CLI::App& app, int& status) {
   sub->add_option("--points", opts->points, "number of sample points (cell centres)");
   sub->add_option("--xmin", opts->xmin, "left end of the sampled interval (default 0)");
   sub->add_option("--xmax", opts->xmax, "right end of the sampled interval (default 1)");
+  // A state the solver cannot solve (NumericalFailure) is bad input too: program::run.
   sub->callback([opts, &status] {
-    try {
-      run_riemann(*opts);
-      status = 0;
-    } catch (const NumericalFailure& e) {
-      std::cerr << "hydro riemann: " << e.what() << '\n';
-      status = 1;
-    }
+    run_riemann(*opts);
+    status = 0;
   });
 }
 

@@ -13,6 +13,7 @@ void add_run(CLI::App& app, int& status) {
     std::string file;
     std::vector<std::string> sets;
     std::string out = ".";
+    std::string method;
   };
   auto opts = std::make_shared<Options>();
   CLI::App* cmd =
@@ -21,14 +22,20 @@ void add_run(CLI::App& app, int& status) {
       ->required();
   cmd->add_option("--set", opts->sets, "override a case key: dotted.key=value (repeatable)");
   cmd->add_option("--out", opts->out, "folder of the snapshot (default: .)");
+  cmd->add_option("--method", opts->method,
+                  "run the first sweep point of this method (default: of the first method)");
   cmd->callback([opts, &status] {
     using namespace verification;
+    if (std::filesystem::exists(opts->out) && !std::filesystem::is_directory(opts->out))
+      throw Error("--out '" + opts->out + "': not a folder");
     const Case c = load_case(find_case(opts->file), opts->sets);
     if (c.type != CaseType::simulation)
       throw Error(c.file.string() + ": case type '" +
                   std::string(name_of(case_type_names, c.type)) +
                   "' runs no simulation; use verify --case " + c.name);
-    const SweepPoint point = expand(c).front();
+    SweepOverrides overrides;
+    if (!opts->method.empty()) parse_axis_option(overrides.axes, "--method", opts->method);
+    const SweepPoint point = expand(c, overrides).front();
     Snapshot snap;
     const RunRecord r =
         run_point(c, point, run_method, make_reference(c), hardware_cores(), true, &snap);

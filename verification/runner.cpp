@@ -1,5 +1,6 @@
 #include "verification/runner.hpp"
 
+#include "solver/interrupt.hpp"
 #include "verification/converged.hpp"
 #include "verification/fnv1a.hpp"
 
@@ -81,6 +82,8 @@ RunRecord run_point(const Case& c, const SweepPoint& point, const Scheme& scheme
   } catch (const NumericalFailure& e) {
     result.status = Status::unstable;
     result.reason = e.what();
+  } catch (const Interrupted&) {
+    throw;  // abandoned, not a result
   } catch (const std::exception& e) {
     result.status = Status::failed;
     result.reason = e.what();
@@ -146,10 +149,23 @@ std::vector<RunRecord> run_points(const Case& c, std::span<const SweepPoint> poi
   std::atomic<std::size_t> next{0};  // work distribution only; results go to fixed slots
   std::mutex report;
   std::exception_ptr callback_error;  // e.g. a results file that cannot be written
+  std::exception_ptr interrupted;     // a stop request: the other workers stop too
   auto work = [&] {
     for (std::size_t i = next++; i < points.size(); i = next++) {
+      {
+        const std::lock_guard lock(report);
+        if (callback_error) return;  // results cannot be kept (a full disk): stop
+      }
       Snapshot snap;
-      RunRecord rec = run_point(c, points[i], scheme, reference, threads, jobs == 1, &snap);
+      RunRecord rec;
+      try {
+        throw_if_interrupted();
+        rec = run_point(c, points[i], scheme, reference, threads, jobs == 1, &snap);
+      } catch (const Interrupted&) {
+        const std::lock_guard lock(report);
+        interrupted = std::current_exception();
+        return;
+      }
       const std::lock_guard lock(report);
       try {
         if (on_finished && !callback_error) on_finished(i, rec, snap);
@@ -164,6 +180,7 @@ std::vector<RunRecord> run_points(const Case& c, std::span<const SweepPoint> poi
   work();
   pool.clear();  // joins
   if (callback_error) std::rethrow_exception(callback_error);
+  if (interrupted) std::rethrow_exception(interrupted);
   return records;
 }
 

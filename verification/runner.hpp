@@ -32,7 +32,8 @@ RunRecord run_point(const Case& c, const SweepPoint& point, const Scheme& scheme
 using OnFinished = std::function<void(std::size_t index, RunRecord& record, const Snapshot&)>;
 
 /// Runs `points` on `jobs` workers (0 = hardware cores) and returns the records in the
-/// order of `points`.
+/// order of `points`. After a stop request (solver/interrupt.hpp) the running points are
+/// abandoned, the finished ones have been reported, and Interrupted is thrown.
 std::vector<RunRecord> run_points(const Case& c, std::span<const SweepPoint> points,
                                   const Scheme& scheme, int jobs, const OnFinished& on_finished);
 

@@ -15,13 +15,17 @@ namespace hydro::verification {
 
 namespace {
 
-std::vector<std::string> split(const std::string& list) {
+/// The entries of a comma-separated list given to `option`; an empty entry is an Error.
+std::vector<std::string> split(const std::string& option, const std::string& list) {
   std::vector<std::string> out;
-  std::string item;
-  std::istringstream is(list);
-  while (std::getline(is, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
+  std::size_t start = 0;
+  while (true) {
+    const auto comma = list.find(',', start);
+    out.push_back(list.substr(start, comma == std::string::npos ? comma : comma - start));
+    if (out.back().empty()) throw Error(option + ": empty entry in '" + list + "'");
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
 }
 
 /// The names of a comma-separated list, each one of `known`; "all" stands for every one.
@@ -29,7 +33,7 @@ std::vector<std::string> choices(const std::string& option, const std::string& l
                                  std::span<const std::string_view> known, std::string_view what) {
   std::vector<std::string> out;
   for (const auto& name :
-       list == "all" ? std::vector<std::string>(known.begin(), known.end()) : split(list)) {
+       list == "all" ? std::vector<std::string>(known.begin(), known.end()) : split(option, list)) {
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       std::string names;
       for (auto n : known) names += std::string(n) + ", ";
@@ -41,23 +45,29 @@ std::vector<std::string> choices(const std::string& option, const std::string& l
   return out;
 }
 
-template <class T>
-std::vector<T> numbers(const std::string& option, const std::string& list, T lo, T hi) {
-  std::vector<T> out;
-  for (const auto& s : split(list)) {
-    T x{};
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
-    if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !(x >= lo && x <= hi))
-      throw Error(option + ": '" + s + "' is not a number in the allowed range");
-    out.push_back(x);
-  }
-  return out;
-}
-
 std::string number(double x) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, x);
   return std::string(buf, r.ptr);
+}
+
+template <class T>
+std::vector<T> numbers(const std::string& option, const std::string& list, T lo, T hi) {
+  const auto text = [](T x) {
+    if constexpr (std::is_integral_v<T>)
+      return std::to_string(x);
+    else
+      return number(x);
+  };
+  std::vector<T> out;
+  for (const auto& s : split(option, list)) {
+    T x{};
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+    if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !(x >= lo && x <= hi))
+      throw Error(option + ": '" + s + "' is not a number in [" + text(lo) + ", " + text(hi) + "]");
+    out.push_back(x);
+  }
+  return out;
 }
 
 void apply(SweepAxes& a, const SweepAxes& o) {
@@ -73,8 +83,8 @@ void apply(SweepAxes& a, const SweepAxes& o) {
 }  // namespace
 
 void parse_axis_option(SweepAxes& axes, const std::string& option, const std::string& list) {
-  if (split(list).empty()) throw Error(option + ": empty list");
-  if (option == "--methods") {
+  if (list.empty()) throw Error(option + ": empty list");
+  if (option == "--methods" || option == "--method") {
     if (list == "all") throw Error(option + ": give the methods by name");
     axes.method = choices(option, list, method_names(), "method");
   } else if (option == "--kernels") {

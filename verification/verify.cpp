@@ -8,9 +8,11 @@
 #include <iostream>
 #include <sstream>
 
+#include "solver/interrupt.hpp"
 #include "solver/io/snapshot.hpp"
 #include "verification/checks.hpp"
 #include "verification/converged.hpp"
+#include "verification/folder_lock.hpp"
 
 namespace hydro::verification {
 
@@ -182,7 +184,13 @@ void run_pending(const Case& c, const VerifyOptions& options, const std::filesys
                  io::write_snapshot(snap, folder / rel);
                  rec.snapshot = rel;
                }
-               write_run(folder, rec);  // last: its presence means the run is complete
+               try {
+                 write_run(folder, rec);  // last: its presence means the run is complete
+               } catch (...) {
+                 std::error_code ignored;  // no snapshot without its record
+                 if (!rec.snapshot.empty()) std::filesystem::remove(folder / rec.snapshot, ignored);
+                 throw;
+               }
                p.slots[p.pending_slot[i]] = rec;
                progress.finished(rec);
              });
@@ -212,7 +220,16 @@ void verify_sweep(const Case& c, const VerifyOptions& options, const std::filesy
   log << c.name << ": " << p.points.size() << " runs (" << p.reused << " reused from "
       << (folder / "runs").string() << "), jobs "
       << (options.jobs > 0 ? options.jobs : hardware_cores()) << '\n';
-  run_pending(c, options, folder, scheme, p, log);
+  try {
+    run_pending(c, options, folder, scheme, p, log);
+  } catch (const Interrupted&) {
+    const std::vector<RunRecord> kept = finished(p.slots);
+    write_results(folder, c, header, kept, fit_orders(c, kept), {});
+    log << c.name << ": interrupted; " << kept.size() << " of " << p.points.size()
+        << " runs finished and kept in " << (folder / "runs").string()
+        << " (rerun to do the rest)\n";
+    throw;
+  }
   outcome.ran = p.pending.size();
   outcome.runs = finished(p.slots);
   outcome.fits = fit_orders(c, outcome.runs);
@@ -227,7 +244,7 @@ void verify_sweep(const Case& c, const VerifyOptions& options, const std::filesy
 VerifyOutcome verify_case(const Case& input, const VerifyOptions& options, std::ostream& log,
                           const Scheme& scheme) {
   const std::filesystem::path folder = options.out / input.name;
-  std::filesystem::create_directories(folder);
+  const FolderLock lock(folder, options.wait, log);
   const ResultsHeader header{options.command, git_version()};
   VerifyOutcome outcome;
   Case c = input;
@@ -245,7 +262,7 @@ VerifyOutcome verify_case(const Case& input, const VerifyOptions& options, std::
   if (c.type != CaseType::simulation) {
     const CheckResults checks = run_checks(c);
     outcome.verdicts = checks.verdicts;
-    write_atomic(folder / "results.json", checks_json(c, header, checks).dump(1) + "\n");
+    io::write_atomic(folder / "results.json", checks_json(c, header, checks).dump(1) + "\n");
     log << checks.table;
   } else {
     verify_sweep(c, options, folder, header, scheme, outcome, log);

@@ -18,6 +18,7 @@ struct VerifyOptions {
   bool fresh = false;     ///< rerun finished points too
   bool snapshots = true;  ///< write the final HDF5 snapshot of every run
   bool live = false;      ///< progress as a live bar (a terminal) instead of lines
+  bool wait = true;       ///< wait for another process writing the case folder (else Error)
   std::string command;    ///< the command line, recorded in results.json
 };
 
@@ -29,7 +30,9 @@ struct VerifyOutcome {
   std::vector<Verdict> verdicts;
 };
 
-/// Runs case `c` (of any type) into options.out / c.name; progress and summary go to `log`.
+/// Runs case `c` (of any type) into options.out / c.name, which it locks (FolderLock);
+/// progress and summary go to `log`. After a stop request it writes the summary of the
+/// finished runs and throws Interrupted.
 VerifyOutcome verify_case(const Case& c, const VerifyOptions& options, std::ostream& log,
                           const Scheme& scheme = run_method);
 

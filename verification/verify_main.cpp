@@ -5,7 +5,9 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <optional>
 
+#include "solver/interrupt.hpp"
 #include "verification/case_file.hpp"
 #include "verification/key_table.hpp"
 #include "verification/program.hpp"
@@ -17,8 +19,10 @@ using namespace hydro::verification;
 
 /// The command line of verify.
 struct Command {
-  bool list = false, quick = false, no_report = false, fresh = false, show = false;
-  std::string case_name, kernels, methods, resolutions, eta, riemann, limiter, cfl;
+  bool list = false, quick = false, no_report = false, fresh = false, show = false, no_wait = false;
+  std::string case_name;
+  // Optional: given empty ('') is an error, not the same as not given.
+  std::optional<std::string> kernels, methods, resolutions, eta, riemann, limiter, cfl;
   std::vector<std::string> sets;
   VerifyOptions options;
   std::string out = options.out.string();
@@ -35,11 +39,13 @@ struct Command {
     app.add_option("--limiter", limiter, "all or l1,l2 (replaces sweep.limiter)");
     app.add_option("--cfl", cfl, "c1,c2 (replaces sweep.cfl)");
     app.add_option("--jobs", options.jobs, "concurrent runs (default: hardware cores)")
-        ->check(CLI::PositiveNumber);
-    app.add_option("--out", out, "output folder (default: verify-results)");
+        ->check(CLI::Range(1, 4096));
+    app.add_option("--out", out, "output folder (default: " + out + ")");
     app.add_flag("--quick", quick, "use the case's [quick] sweep (for ctest)");
     app.add_flag("--no-report", no_report, "do not run reports/make_report.py");
     app.add_flag("--fresh", fresh, "rerun finished points too");
+    app.add_flag("--no-wait", no_wait,
+                 "exit 2 instead of waiting when another verify writes the same case folder");
     app.add_flag("--show", show,
                  "print the fully resolved case and the key table, run nothing (without --case: "
                  "the key table and every name a case can use)");
@@ -48,16 +54,20 @@ struct Command {
 
   /// The options of verify_case from the command line.
   void resolve_options(int argc, char** argv) {
-    const std::pair<const char*, std::string*> axes[] = {
+    const std::pair<const char*, std::optional<std::string>*> axes[] = {
         {"--kernels", &kernels}, {"--methods", &methods}, {"--resolutions", &resolutions},
         {"--eta", &eta},         {"--riemann", &riemann}, {"--limiter", &limiter},
         {"--cfl", &cfl}};
     for (const auto& [option, value] : axes)
-      if (!value->empty()) parse_axis_option(options.overrides.axes, option, *value);
+      if (*value) parse_axis_option(options.overrides.axes, option, **value);
+    if (out.empty()) throw hydro::Error("--out: empty folder name");
+    if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
+      throw hydro::Error("--out '" + out + "': not a folder");
     options.overrides.quick = quick;
     options.out = out;
     options.report = !no_report;
     options.fresh = fresh;
+    options.wait = !no_wait;
     options.live = isatty(STDERR_FILENO) != 0;
     for (int i = 0; i < argc; ++i) options.command += (i ? " " : "") + std::string(argv[i]);
   }
@@ -117,6 +127,7 @@ int main(int argc, char** argv) {
   // GSL's default handler aborts and is not thread-safe to toggle: off once, for the whole
   // process; every GSL call checks its returned status.
   gsl_set_error_handler_off();
+  hydro::install_stop_handlers();
   CLI::App app{"verify: sweep a case, compare with its reference, fit orders, check bounds",
                "verify"};
   Command command;

@@ -100,13 +100,12 @@ TEST(GridEuler, ExactSolverOnToroTest2Converges) {
 TEST(GridEuler, PeriodicBoxConservesMassMomentumAndEnergy) {
   // The flux-difference update telescopes; periodic ghosts make the two end fluxes the same
   // number. What is left is round-off: ~eps per cell update, a random walk over the steps,
-  // far below 1e-13 of the totals after 1000 steps.
+  // far below 1e-13 of the totals after hundreds of steps.
   for (int dim : {1, 2}) {
     for (std::string m : kMethods) {
       RunConfig c = riemann_config(m, "hllc", "vanleer", dim == 1 ? 100 : 24);
       c.scene.dimension = dim;
-      c.scene.t_end = 1000.0;  // long enough for max_steps to stop the run
-      c.limits.max_steps = 1000;
+      c.scene.t_end = 4.0;  // several sound crossings of the box
       for (auto& axis : c.scene.boundary) axis = {Boundary::periodic, Boundary::periodic};
       auto& ic = std::get<RiemannIC>(c.scene.initial);
       ic.left.v = {0.3, -0.2, 0};
@@ -129,8 +128,8 @@ TEST(GridEuler, PeriodicBoxConservesMassMomentumAndEnergy) {
       c0.scene.t_end = 0;
       const auto before = totals(Family::run(c0).final);
       const RunResult r = Family::run(c);
-      ASSERT_EQ(r.steps, 1000) << r.reason;
-      ASSERT_EQ(r.status, Status::failed);  // stopped by max_steps, state intact
+      ASSERT_EQ(r.status, Status::ok) << r.reason;
+      ASSERT_GE(r.steps, 100);
       const auto after = totals(r.final);
       for (std::size_t k = 0; k < 4; ++k)
         EXPECT_NEAR(after[k], before[k], 1e-13 * std::abs(before[k]))
@@ -314,11 +313,12 @@ TEST(GridEuler, UnphysicalStateEndsTheRunAsUnstableWithWhereAndWhen) {
 
 TEST(GridEuler, LimitsEndTheRunAsFailed) {
   RunConfig c = riemann_config("grid-godunov", "hllc", "none", 100);
-  c.limits.max_steps = 3;
+  c.limits.max_steps = 3;  // t_end / the first dt predicts more: the run fails before a step
   RunResult r = Family::run(c);
   EXPECT_EQ(r.status, Status::failed);
-  EXPECT_EQ(r.steps, 3);
-  EXPECT_NE(r.reason.find("max_steps"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.steps, 0);
+  EXPECT_NE(r.reason.find("needs about"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("limits.max_steps = 3"), std::string::npos) << r.reason;
   c.limits.max_steps = 1000;
   c.limits.wall_seconds = -1;
   r = Family::run(c);

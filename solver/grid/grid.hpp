@@ -24,6 +24,8 @@ struct Family {
         {.limiter = true},
         Equations::advection},
        {"advection-waf", name, "WAF advection", {.limiter = true}, Equations::advection}}};
+  /// Peak memory per cell in 1D, 2D, 3D (MUSCL-Hancock; see sph::Family).
+  static constexpr std::array<double, 3> bytes_per_element{320, 320, 320};
   using Options = NoOptions;
   /// Runs one grid simulation of `config` to scene.t_end. Numerical failures end the run
   /// with status unstable and a reason.

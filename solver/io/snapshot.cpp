@@ -3,15 +3,18 @@
 
 #include <hdf5.h>
 
+#include <cmath>
 #include <cstdint>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <system_error>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "solver/error.hpp"
+#include "solver/io/atomic_file.hpp"
 
 namespace hydro::io {
 namespace {
@@ -43,7 +46,7 @@ class Handle {
 
 /// Error message prefix naming the file.
 std::string where(const std::filesystem::path& path) {
-  return "snapshot " + path.string();
+  return path.string();
 }
 
 void check(herr_t status, const std::filesystem::path& path, const std::string& what) {
@@ -80,13 +83,29 @@ void write_field(hid_t group, const char* name, hid_t type, const std::vector<T>
   write_dataset(group, name, type, values.data(), n, columns, path);
 }
 
-void write_file(const Snapshot& s, const std::filesystem::path& file,
-                const std::filesystem::path& path) {
-  Handle f(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-  if (!f.valid()) throw Error(where(path) + ": cannot create " + file.string());
+void write_contents(const Snapshot& s, hid_t file, const std::filesystem::path& path);
+
+/// The bytes of the HDF5 file of `s`, built in memory (HDF5's core driver): HDF5 itself never
+/// touches the disk, so a full disk cannot leave its library with a half-closed file.
+std::string file_image(const Snapshot& s, const std::filesystem::path& path) {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (H5Pset_fapl_core(fapl.get(), 1 << 20, false) < 0)
+    throw Error(where(path) + ": cannot set up HDF5's in-memory driver");
+  Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
+  if (!f.valid()) throw Error(where(path) + ": cannot create the HDF5 file in memory");
+  write_contents(s, f.get(), path);
+  if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) throw Error(where(path) + ": cannot flush");
+  const ssize_t size = H5Fget_file_image(f.get(), nullptr, 0);
+  std::string image(size > 0 ? static_cast<std::size_t>(size) : 0, '\0');
+  if (size <= 0 || H5Fget_file_image(f.get(), image.data(), image.size()) != size)
+    throw Error(where(path) + ": cannot take the HDF5 file image");
+  return image;
+}
+
+void write_contents(const Snapshot& s, hid_t file, const std::filesystem::path& path) {
   const std::size_t n = s.size();
   {
-    Handle header(H5Gcreate2(f.get(), "Header", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    Handle header(H5Gcreate2(file, "Header", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     // GADGET convention: six particle types, gas is type 0.
     const unsigned long long counts[6] = {n, 0, 0, 0, 0, 0};
     const unsigned int counts32[6] = {static_cast<unsigned int>(n & 0xffffffffULL), 0, 0, 0, 0, 0};
@@ -105,7 +124,7 @@ void write_file(const Snapshot& s, const std::filesystem::path& file,
     write_attribute(h, "Flag_Entropy_ICs", H5T_NATIVE_INT, &zero, 1, path);
   }
   {
-    Handle part(H5Gcreate2(f.get(), "PartType0", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    Handle part(H5Gcreate2(file, "PartType0", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     const hid_t g = part.get();
     if (s.velocities.size() != n)
       throw Error(where(path) + ": field Velocities has " + std::to_string(s.velocities.size()) +
@@ -120,72 +139,102 @@ void write_file(const Snapshot& s, const std::filesystem::path& file,
     write_field(g, "ParticleIDs", H5T_NATIVE_LLONG, s.ids, n, 1, path);
   }
   if (s.grid_shape != std::array<int, 3>{0, 0, 0}) {
-    Handle grid(H5Gcreate2(f.get(), "Grid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    Handle grid(H5Gcreate2(file, "Grid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     write_attribute(grid.get(), "Shape", H5T_NATIVE_INT, s.grid_shape.data(), 3, path);
   }
-  if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) throw Error(where(path) + ": cannot flush");
 }
 
-/// Reads attribute `name` of `obj` as `count` values of `type`; nullopt when absent.
-/// A scalar attribute where `count` values are expected is broadcast (SWIFT ICs may give
-/// BoxSize as one number for a cube).
+[[noreturn]] void dataset_error(const std::filesystem::path& path, const std::string& name,
+                                const std::string& what) {
+  throw Error(where(path) + ": dataset 'PartType0/" + name + "': " + what);
+}
+
+[[noreturn]] void attribute_error(const std::filesystem::path& path, const std::string& name,
+                                  const std::string& what) {
+  throw Error(where(path) + ": attribute '" + name + "': " + what);
+}
+
+/// True for a stored type that converts to a number (integer or floating point).
+bool numeric(hid_t type_of_object) {
+  Handle type(type_of_object, H5Tclose);
+  const H5T_class_t c = H5Tget_class(type.get());
+  return c == H5T_INTEGER || c == H5T_FLOAT;
+}
+
+/// Reads attribute `name` of `obj` (in group `group`) as `count` values of `type`; nullopt
+/// when absent. A scalar attribute where `count` values are expected is broadcast (SWIFT ICs
+/// may give BoxSize as one number for a cube).
 template <class T>
-std::optional<std::vector<T>> read_attribute(hid_t obj, const char* name, hid_t type,
-                                             std::size_t count, const std::filesystem::path& path) {
+std::optional<std::vector<T>> read_attribute(hid_t obj, const char* group, const char* name,
+                                             hid_t type, std::size_t count,
+                                             const std::filesystem::path& path) {
+  const std::string full = std::string(group) + "/" + name;
   if (H5Aexists(obj, name) <= 0) return std::nullopt;
   Handle attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  if (!attr.valid() || !numeric(H5Aget_type(attr.get())))
+    attribute_error(path, full, "not a number");
   Handle space(H5Aget_space(attr.get()), H5Sclose);
   const hssize_t stored = H5Sget_simple_extent_npoints(space.get());
   if (stored != 1 && stored != static_cast<hssize_t>(count))
-    throw Error(where(path) + ": attribute Header/" + name + " has " + std::to_string(stored) +
-                " values, expected " + std::to_string(count));
+    attribute_error(path, full,
+                    std::to_string(stored) + " values, expected " + std::to_string(count));
   std::vector<T> values(static_cast<std::size_t>(stored));
-  if (H5Aread(attr.get(), type, values.data()) < 0)
-    throw Error(where(path) + ": cannot read attribute Header/" + name);
+  if (H5Aread(attr.get(), type, values.data()) < 0) attribute_error(path, full, "cannot read");
   values.resize(count, values.front());
+  if constexpr (std::is_floating_point_v<T>)
+    for (T x : values)
+      if (!std::isfinite(x)) attribute_error(path, full, "not finite");
   return values;
 }
 
+/// The extent (rows, columns) of an open dataset of rank 1 or 2 (a rank-1 one has 1 column).
+std::array<hsize_t, 2> extent(hid_t set, const std::filesystem::path& path, const char* name) {
+  Handle space(H5Dget_space(set), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 1 || rank > 2) dataset_error(path, name, "rank " + std::to_string(rank));
+  std::array<hsize_t, 2> dims{0, 1};
+  if (H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr) < 0)
+    dataset_error(path, name, "no extent");
+  return dims;
+}
+
+/// Deflate, HDF5's usual filter, compresses at most about 1032:1: a dataset that claims more
+/// values than its storage can hold is damaged (and is not allocated).
+constexpr double max_compression = 1032;
+
 /// Reads the first of `names` that exists in `group` as an n x columns array; nullopt when
-/// none exists. A dataset of another shape is an Error naming it.
+/// none exists. A dataset of another type or shape is an Error naming it.
 template <class T>
 std::optional<std::vector<T>> read_dataset(hid_t group, std::initializer_list<const char*> names,
                                            hid_t type, std::size_t n, std::size_t columns,
                                            const std::filesystem::path& path) {
   for (const char* name : names) {
     if (H5Lexists(group, name, H5P_DEFAULT) <= 0) continue;
-    const std::string full = std::string("PartType0/") + name;
     Handle set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
-    if (!set.valid()) throw Error(where(path) + ": cannot open dataset " + full);
-    Handle space(H5Dget_space(set.get()), H5Sclose);
-    const int rank = H5Sget_simple_extent_ndims(space.get());
-    hsize_t dims[2] = {0, 1};
-    if (rank < 1 || rank > 2 || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0)
-      throw Error(where(path) + ": dataset " + full + " has rank " + std::to_string(rank));
-    if (rank == 1) dims[1] = 1;
+    if (!set.valid()) dataset_error(path, name, "cannot open");
+    if (!numeric(H5Dget_type(set.get()))) dataset_error(path, name, "not numbers");
+    const auto dims = extent(set.get(), path, name);
     if (dims[0] != n || dims[1] != columns)
-      throw Error(where(path) + ": dataset " + full + " has shape " + std::to_string(dims[0]) +
-                  " x " + std::to_string(dims[1]) + ", expected " + std::to_string(n) + " x " +
-                  std::to_string(columns));
+      dataset_error(path, name,
+                    "shape " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+                        ", expected " + std::to_string(n) + " x " + std::to_string(columns));
+    const double bytes = static_cast<double>(n * columns * sizeof(T));
+    if (bytes > max_compression * static_cast<double>(H5Dget_storage_size(set.get())) + 4096)
+      dataset_error(path, name, "its storage holds fewer values than its shape");
     std::vector<T> values(n * columns);
     if (n > 0 && H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
-      throw Error(where(path) + ": cannot read dataset " + full);
+      dataset_error(path, name, "cannot read");
     return values;
   }
   return std::nullopt;
 }
 
-/// The number of rows of the first existing dataset of `names`; an Error if none exists.
+/// The number of rows of dataset `name`; an Error if it is missing.
 std::size_t dataset_rows(hid_t group, const char* name, const std::filesystem::path& path) {
-  if (H5Lexists(group, name, H5P_DEFAULT) <= 0)
-    throw Error(where(path) + ": missing dataset PartType0/" + name);
+  if (H5Lexists(group, name, H5P_DEFAULT) <= 0) dataset_error(path, name, "missing");
   Handle set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
-  Handle space(H5Dget_space(set.get()), H5Sclose);
-  hsize_t dims[2] = {0, 0};
-  if (H5Sget_simple_extent_ndims(space.get()) < 1 ||
-      H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0)
-    throw Error(where(path) + ": dataset PartType0/" + name + " has no extent");
-  return static_cast<std::size_t>(dims[0]);
+  if (!set.valid()) dataset_error(path, name, "cannot open");
+  return static_cast<std::size_t>(extent(set.get(), path, name)[0]);
 }
 
 std::vector<std::array<double, 3>> to_rows(const std::vector<double>& flat) {
@@ -195,50 +244,96 @@ std::vector<std::array<double, 3>> to_rows(const std::vector<double>& flat) {
   return rows;
 }
 
-Snapshot read_file(const std::filesystem::path& path) {
+/// Every value of a per-particle field finite and, when `positive` (else non-negative),
+/// above zero; an empty (absent optional) field passes.
+void check_field(const std::vector<double>& values, const char* name, bool positive,
+                 const std::filesystem::path& path) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double x = values[i];
+    if (!std::isfinite(x) || (positive ? !(x > 0) : x < 0))
+      dataset_error(path, name,
+                    "row " + std::to_string(i) + " is " + std::to_string(x) + ", must be " +
+                        (std::isfinite(x) ? (positive ? "> 0" : ">= 0") : "finite"));
+  }
+}
+
+/// The physical checks of a read snapshot (see read_snapshot).
+void check_physical(const Snapshot& s, const std::filesystem::path& path) {
+  for (int d = 0; d < s.dimension; ++d)
+    if (!(s.box[static_cast<std::size_t>(d)] > 0) && s.size() > 0)
+      attribute_error(path, "Header/BoxSize", "must be > 0 in each of the dimensions");
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (int d = 0; d < 3; ++d) {
+      const auto k = static_cast<std::size_t>(d);
+      const double x = s.coordinates[i][k], v = s.velocities[i][k];
+      if (!std::isfinite(x))
+        dataset_error(path, "Coordinates", "row " + std::to_string(i) + " is not finite");
+      if (d < s.dimension && (x < 0 || x > s.box[k]))
+        dataset_error(path, "Coordinates",
+                      "row " + std::to_string(i) + " lies outside the box (coordinate " +
+                          std::to_string(d) + " = " + std::to_string(x) + ", box " +
+                          std::to_string(s.box[k]) + ")");
+      if (!std::isfinite(v))
+        dataset_error(path, "Velocities", "row " + std::to_string(i) + " is not finite");
+    }
+  check_field(s.masses, "Masses", true, path);
+  check_field(s.densities, "Densities", true, path);
+  check_field(s.internal_energies, "InternalEnergies", false, path);
+  check_field(s.pressures, "Pressures", false, path);
+  check_field(s.smoothing_lengths, "SmoothingLengths", true, path);
+  if (!(s.time >= 0)) attribute_error(path, "Header/Time", "must be >= 0");
+}
+
+Snapshot read_file(const std::filesystem::path& path, Needs needs) {
   if (!std::filesystem::exists(path)) throw Error(where(path) + ": no such file");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw Error(where(path) + ": not an HDF5 file");
   Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!f.valid()) throw Error(where(path) + ": cannot open (truncated or damaged HDF5 file)");
   if (H5Lexists(f.get(), "Header", H5P_DEFAULT) <= 0)
-    throw Error(where(path) + ": missing group Header");
+    throw Error(where(path) + ": missing group 'Header'");
   if (H5Lexists(f.get(), "PartType0", H5P_DEFAULT) <= 0)
-    throw Error(where(path) + ": missing group PartType0");
+    throw Error(where(path) + ": missing group 'PartType0'");
   Snapshot s;
   Handle header(H5Gopen2(f.get(), "Header", H5P_DEFAULT), H5Gclose);
+  Handle part(H5Gopen2(f.get(), "PartType0", H5P_DEFAULT), H5Gclose);
+  if (!header.valid() || !part.valid())
+    throw Error(where(path) + ": 'Header' and 'PartType0' must be groups");
   const hid_t h = header.get();
-  const auto box = read_attribute<double>(h, "BoxSize", H5T_NATIVE_DOUBLE, 3, path);
-  if (!box) throw Error(where(path) + ": missing attribute Header/BoxSize");
+  const auto box = read_attribute<double>(h, "Header", "BoxSize", H5T_NATIVE_DOUBLE, 3, path);
+  if (!box) attribute_error(path, "Header/BoxSize", "missing");
   s.box = {(*box)[0], (*box)[1], (*box)[2]};
-  if (const auto t = read_attribute<double>(h, "Time", H5T_NATIVE_DOUBLE, 1, path))
+  if (const auto t = read_attribute<double>(h, "Header", "Time", H5T_NATIVE_DOUBLE, 1, path))
     s.time = (*t)[0];
   // SWIFT ICs without Dimension are 3D (SWIFT's default build).
-  if (const auto d = read_attribute<int>(h, "Dimension", H5T_NATIVE_INT, 1, path))
+  if (const auto d = read_attribute<int>(h, "Header", "Dimension", H5T_NATIVE_INT, 1, path))
     s.dimension = (*d)[0];
   else
     s.dimension = 3;
   if (s.dimension < 1 || s.dimension > 3)
-    throw Error(where(path) + ": attribute Header/Dimension is " + std::to_string(s.dimension));
+    attribute_error(path, "Header/Dimension", std::to_string(s.dimension) + ", must be 1, 2 or 3");
 
-  Handle part(H5Gopen2(f.get(), "PartType0", H5P_DEFAULT), H5Gclose);
   const hid_t g = part.get();
   const std::size_t n = dataset_rows(g, "Coordinates", path);
-  if (const auto total =
-          read_attribute<unsigned long long>(h, "NumPart_Total", H5T_NATIVE_ULLONG, 6, path)) {
+  if (const auto total = read_attribute<unsigned long long>(h, "Header", "NumPart_Total",
+                                                            H5T_NATIVE_ULLONG, 6, path)) {
     unsigned long long count = (*total)[0];
-    if (const auto hw = read_attribute<unsigned long long>(h, "NumPart_Total_HighWord",
+    if (const auto hw = read_attribute<unsigned long long>(h, "Header", "NumPart_Total_HighWord",
                                                            H5T_NATIVE_ULLONG, 6, path))
       count += (*hw)[0] << 32;
     if (count != n)
-      throw Error(where(path) + ": attribute Header/NumPart_Total[0] = " + std::to_string(count) +
-                  " but dataset PartType0/Coordinates has " + std::to_string(n) + " rows");
+      attribute_error(path, "Header/NumPart_Total",
+                      "[0] = " + std::to_string(count) +
+                          " but dataset 'PartType0/Coordinates' has " + std::to_string(n) +
+                          " rows");
   }
   auto required = [&](std::initializer_list<const char*> names, std::size_t columns) {
     auto v = read_dataset<double>(g, names, H5T_NATIVE_DOUBLE, n, columns, path);
-    if (!v) throw Error(where(path) + ": missing dataset PartType0/" + *names.begin());
+    if (!v) dataset_error(path, *names.begin(), "missing");
     return std::move(*v);
   };
-  auto optional = [&](std::initializer_list<const char*> names) {
+  // Our names first, then the singular names of SWIFT's IC files.
+  auto field = [&](std::initializer_list<const char*> names) {
+    if (needs == Needs::state) return required(names, 1);
     return read_dataset<double>(g, names, H5T_NATIVE_DOUBLE, n, 1, path)
         .value_or(std::vector<double>{});
   };
@@ -248,16 +343,17 @@ Snapshot read_file(const std::filesystem::path& path) {
     s.masses = std::move(*masses);
   } else {
     // GADGET ICs may give one mass per type in Header/MassTable instead of a dataset.
-    const auto table = read_attribute<double>(h, "MassTable", H5T_NATIVE_DOUBLE, 6, path);
-    if (!table || (*table)[0] <= 0)
-      throw Error(where(path) + ": missing dataset PartType0/Masses (and no Header/MassTable)");
+    const auto table = read_attribute<double>(h, "Header", "MassTable", H5T_NATIVE_DOUBLE, 6, path);
+    if (!table || !((*table)[0] > 0))
+      dataset_error(path, "Masses", "missing (and no Header/MassTable)");
     s.masses.assign(n, (*table)[0]);
   }
-  // Our names first, then the singular names of SWIFT's IC files.
-  s.densities = optional({"Densities", "Density"});
-  s.internal_energies = optional({"InternalEnergies", "InternalEnergy"});
-  s.pressures = optional({"Pressures", "Pressure"});
-  s.smoothing_lengths = optional({"SmoothingLengths", "SmoothingLength"});
+  s.densities = field({"Densities", "Density"});
+  s.internal_energies = field({"InternalEnergies", "InternalEnergy"});
+  s.pressures = field({"Pressures", "Pressure"});
+  s.smoothing_lengths = read_dataset<double>(g, {"SmoothingLengths", "SmoothingLength"},
+                                             H5T_NATIVE_DOUBLE, n, 1, path)
+                            .value_or(std::vector<double>{});
   if (auto ids = read_dataset<long long>(g, {"ParticleIDs"}, H5T_NATIVE_LLONG, n, 1, path)) {
     s.ids = std::move(*ids);
   } else {
@@ -266,18 +362,28 @@ Snapshot read_file(const std::filesystem::path& path) {
   }
   if (H5Lexists(f.get(), "Grid", H5P_DEFAULT) > 0) {
     Handle grid(H5Gopen2(f.get(), "Grid", H5P_DEFAULT), H5Gclose);
-    const auto shape = read_attribute<int>(grid.get(), "Shape", H5T_NATIVE_INT, 3, path);
-    if (!shape) throw Error(where(path) + ": missing attribute Grid/Shape");
+    if (!grid.valid()) throw Error(where(path) + ": 'Grid' must be a group");
+    const auto shape = read_attribute<int>(grid.get(), "Grid", "Shape", H5T_NATIVE_INT, 3, path);
+    if (!shape) attribute_error(path, "Grid/Shape", "missing");
     s.grid_shape = {(*shape)[0], (*shape)[1], (*shape)[2]};
+    long long cells = 1;  // the shape's unused dimensions are 0 (or 1)
+    for (int d = 0; d < s.dimension; ++d) {
+      const int m = s.grid_shape[static_cast<std::size_t>(d)];
+      if (m < 1 || m > 1 << 24) attribute_error(path, "Grid/Shape", "entries must be in [1, 2^24]");
+      cells *= m;
+    }
+    if (cells != static_cast<long long>(n))
+      attribute_error(
+          path, "Grid/Shape",
+          std::to_string(cells) + " cells for " + std::to_string(n) + " rows of Coordinates");
   }
+  check_physical(s, path);
   return s;
 }
-
 }  // namespace
 
 void write_snapshot(const Snapshot& snapshot, const std::filesystem::path& path) {
-  std::filesystem::path temp = path;
-  temp += ".tmp";
+  std::string image;
   {
     std::lock_guard lock(hdf5_lock());
     H5E_auto2_t func = nullptr;
@@ -285,31 +391,24 @@ void write_snapshot(const Snapshot& snapshot, const std::filesystem::path& path)
     H5Eget_auto2(H5E_DEFAULT, &func, &data);
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become Error, not stderr noise
     try {
-      write_file(snapshot, temp, path);
+      image = file_image(snapshot, path);
     } catch (...) {
       H5Eset_auto2(H5E_DEFAULT, func, data);
-      std::error_code ignored;
-      std::filesystem::remove(temp, ignored);
       throw;
     }
     H5Eset_auto2(H5E_DEFAULT, func, data);
   }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw Error(where(path) + ": cannot rename the temporary file into place");
-  }
+  write_atomic(path, image);
 }
 
-Snapshot read_snapshot(const std::filesystem::path& path) {
+Snapshot read_snapshot(const std::filesystem::path& path, Needs needs) {
   std::lock_guard lock(hdf5_lock());
   H5E_auto2_t func = nullptr;
   void* data = nullptr;
   H5Eget_auto2(H5E_DEFAULT, &func, &data);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   try {
-    Snapshot s = read_file(path);
+    Snapshot s = read_file(path, needs);
     H5Eset_auto2(H5E_DEFAULT, func, data);
     return s;
   } catch (...) {

@@ -10,11 +10,18 @@
 namespace hydro::io {
 
 /// Writes `snapshot` to `path` (through a temporary file and a rename, so a reader never
-/// sees half a file). Throws Error naming the path on failure.
+/// sees half a file). Throws EnvironmentError naming the path when the file cannot be written
+/// (no temporary file is left behind).
 void write_snapshot(const Snapshot& snapshot, const std::filesystem::path& path);
 
-/// Reads a snapshot written by write_snapshot or a SWIFT-style IC file. Throws Error naming
-/// the file and the dataset that is missing or inconsistent.
-Snapshot read_snapshot(const std::filesystem::path& path);
+/// What a reader needs from a file: particles (an IC: coordinates, velocities, masses) or a
+/// whole gas state (also densities, internal energies and pressures, e.g. a reference).
+enum class Needs { particles, state };
+
+/// Reads a snapshot written by write_snapshot or a SWIFT-style IC file, checking presence,
+/// type, shape, finiteness and physical range of every dataset it reads (coordinates inside
+/// the box; masses, densities, smoothing lengths > 0; energies, pressures >= 0). Throws Error
+/// "FILE: dataset 'PartType0/X': what" (or attribute 'Header/X') naming the first problem.
+Snapshot read_snapshot(const std::filesystem::path& path, Needs needs = Needs::particles);
 
 }  // namespace hydro::io

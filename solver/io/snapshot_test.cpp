@@ -22,19 +22,20 @@ std::filesystem::path temp_file(const std::string& name) {
 /// A snapshot with random values in every field (bit patterns that a lossy path would change).
 Snapshot random_snapshot(std::size_t n, int dimension) {
   std::mt19937_64 rng(42);
-  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_real_distribution<double> u(-1, 1), positive(0.01, 1);
   Snapshot s;
   s.dimension = dimension;
-  s.time = 0.1 + u(rng);
+  s.time = positive(rng);
   s.box = {1.5, 2.0 / 3.0, 0.1};
   for (std::size_t i = 0; i < n; ++i) {
-    s.coordinates.push_back({u(rng), u(rng), u(rng)});
+    s.coordinates.push_back(
+        {s.box[0] * positive(rng), s.box[1] * positive(rng), s.box[2] * positive(rng)});
     s.velocities.push_back({u(rng), u(rng), u(rng)});
-    s.masses.push_back(u(rng));
-    s.densities.push_back(u(rng));
-    s.internal_energies.push_back(u(rng));
-    s.pressures.push_back(u(rng));
-    s.smoothing_lengths.push_back(u(rng));
+    s.masses.push_back(positive(rng));
+    s.densities.push_back(positive(rng));
+    s.internal_energies.push_back(positive(rng));
+    s.pressures.push_back(positive(rng));
+    s.smoothing_lengths.push_back(positive(rng));
     s.ids.push_back(static_cast<long long>(rng() >> 1));
   }
   return s;
@@ -113,7 +114,7 @@ void write_swift_ic(const std::filesystem::path& path, std::size_t n, const std:
     H5Aclose(a);
     H5Sclose(space);
   };
-  const double box = 2.0;  // scalar BoxSize, as in several SWIFT examples
+  const double box = 100.0;  // scalar BoxSize, as in several SWIFT examples
   const int counts[6] = {static_cast<int>(n), 0, 0, 0, 0, 0};
   attr("BoxSize", H5T_NATIVE_DOUBLE, &box, 1);
   attr("NumPart_Total", H5T_NATIVE_INT, counts, 6);
@@ -147,7 +148,7 @@ TEST(Snapshot, ReadsSwiftStyleInitialConditions) {
   write_swift_ic(path, 7, "", false);
   const Snapshot s = read_snapshot(path);
   EXPECT_EQ(s.dimension, 3);
-  EXPECT_EQ(s.box, (std::array<double, 3>{2.0, 2.0, 2.0}));
+  EXPECT_EQ(s.box, (std::array<double, 3>{100.0, 100.0, 100.0}));
   ASSERT_EQ(s.size(), 7u);
   EXPECT_EQ(s.coordinates[1], (std::array<double, 3>{3.5, 4.5, 5.5}));
   EXPECT_EQ(s.masses[2], 2.5);
@@ -174,6 +175,97 @@ TEST(Snapshot, MissingOrInconsistentDatasetIsAnErrorNamingIt) {
   const std::string m = message();
   EXPECT_NE(m.find("PartType0/ParticleIDs"), std::string::npos) << m;
   EXPECT_NE(m.find(path.string()), std::string::npos) << m;
+}
+
+/// Rewrites dataset PartType0/`name` of `path` with extent `dims` as doubles `values` (or as
+/// strings); no `dims` deletes it, no `values` declares the extent without storing anything.
+void replace_dataset(const std::filesystem::path& path, const char* name,
+                     const std::vector<hsize_t>& dims, const std::vector<double>& values,
+                     bool as_string = false) {
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  hid_t part = H5Gopen2(f, "PartType0", H5P_DEFAULT);
+  if (H5Lexists(part, name, H5P_DEFAULT) > 0) H5Ldelete(part, name, H5P_DEFAULT);
+  if (!dims.empty()) {
+    hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
+    hid_t type = as_string ? H5Tcopy(H5T_C_S1) : H5Tcopy(H5T_NATIVE_DOUBLE);
+    if (as_string) H5Tset_size(type, 8);
+    hid_t d = H5Dcreate2(part, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (!values.empty())
+      H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+    H5Dclose(d);
+    H5Tclose(type);
+    H5Sclose(space);
+  }
+  H5Gclose(part);
+  H5Fclose(f);
+}
+
+// The damaged files that once crashed verify or passed silently: each is an Error
+// "FILE: dataset 'PartType0/X': ..." naming the first problem.
+TEST(Snapshot, DamagedDatasetsAreErrorsNamingThem) {
+  const auto path = temp_file("damaged.hdf5");
+  const std::size_t n = 4;
+  const Snapshot good = random_snapshot(n, 2);
+  auto message = [&](auto&& damage, Needs needs = Needs::particles) -> std::string {
+    write_snapshot(good, path);
+    damage();
+    try {
+      read_snapshot(path, needs);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  auto column = [&](double bad_value, std::size_t row) {
+    std::vector<double> v(n, 0.5);
+    v[row] = bad_value;
+    return v;
+  };
+  auto coordinates = [&](double x) {
+    std::vector<double> v;
+    for (const auto& c : good.coordinates) v.insert(v.end(), c.begin(), c.end());
+    v[3 * 2 + 1] = x;  // row 2, y
+    return v;
+  };
+  const std::string file = path.string() + ": dataset 'PartType0/";
+  EXPECT_EQ(message([&] { replace_dataset(path, "Densities", {}, {}); }, Needs::state),
+            file + "Densities': missing");
+  EXPECT_EQ(message([&] { replace_dataset(path, "Densities", {}, {}); }), "(no error)");
+  EXPECT_EQ(message([&] {
+              replace_dataset(path, "Coordinates", {n, 3}, coordinates(NAN));
+            }),
+            file + "Coordinates': row 2 is not finite");
+  EXPECT_EQ(message([&] {
+              replace_dataset(path, "Coordinates", {n, 3}, coordinates(0.7));
+            }),
+            file +
+                "Coordinates': row 2 lies outside the box (coordinate 1 = 0.700000, box "
+                "0.666667)");
+  EXPECT_EQ(message([&] { replace_dataset(path, "Masses", {n}, column(-0.5, 3)); }),
+            file + "Masses': row 3 is -0.500000, must be > 0");
+  EXPECT_EQ(message([&] { replace_dataset(path, "Densities", {n}, column(INFINITY, 1)); }),
+            file + "Densities': row 1 is inf, must be finite");
+  EXPECT_EQ(message([&] { replace_dataset(path, "Pressures", {n}, column(-1e-3, 0)); }),
+            file + "Pressures': row 0 is -0.001000, must be >= 0");
+  EXPECT_EQ(message([&] { replace_dataset(path, "SmoothingLengths", {n}, column(0, 0)); }),
+            file + "SmoothingLengths': row 0 is 0.000000, must be > 0");
+  EXPECT_EQ(message([&] { replace_dataset(path, "Masses", {n}, {}, true); }),
+            file + "Masses': not numbers");
+  EXPECT_EQ(message([&] {
+              replace_dataset(path, "Masses", {n, 1, 1}, {});
+            }),
+            file + "Masses': rank 3");
+  EXPECT_EQ(message([&] { replace_dataset(path, "Masses", {n + 1}, column(1, 0)); }),
+            file + "Masses': shape 5 x 1, expected 4 x 1");
+  // Declared but never written: HDF5 would return fill values for a billion rows.
+  EXPECT_EQ(message([&] {
+              replace_dataset(path, "Coordinates", {1'000'000'000, 3}, {});
+              hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+              for (const char* a : {"NumPart_Total", "NumPart_Total_HighWord"})
+                H5Adelete_by_name(f, "Header", a, H5P_DEFAULT);
+              H5Fclose(f);
+            }),
+            file + "Coordinates': its storage holds fewer values than its shape");
 }
 
 TEST(Snapshot, H5pyReadsTheLayout) {

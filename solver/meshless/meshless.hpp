@@ -18,6 +18,8 @@ struct Family {
   static constexpr std::array<MethodInfo, 2> methods{
       {{"mfv", name, "meshless finite volume: mass flows through the faces", axes},
        {"mfm", name, "meshless finite mass: the faces move with the contact", axes}}};
+  /// Peak memory per particle in 1D, 2D, 3D at the default eta (MFM, cubic spline; see sph).
+  static constexpr std::array<double, 3> bytes_per_element{1200, 4200, 18000};
   using Options = MeshlessOptions;
   /// Runs one MFV or MFM simulation of `config` to scene.t_end, dispatching dimension and
   /// kernel once. Bad input -> Error; numerical failure -> status unstable with a reason.

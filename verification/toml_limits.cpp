@@ -1,0 +1,62 @@
+#include "verification/toml_limits.hpp"
+
+namespace hydro::verification {
+
+namespace {
+
+std::string trimmed(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+}  // namespace
+
+std::optional<TooDeep> too_deep(const std::string& text) {
+  int depth = 0, line = 1;
+  std::string key;         // the key of the value being read (text before '=' at depth 0)
+  std::string line_start;  // text of the current line so far, at depth 0
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      line_start.clear();
+      continue;
+    }
+    if (c == '#') {  // a comment runs to the end of the line
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+      continue;
+    }
+    if (c == '"' || c == '\'') {  // a string, basic or literal, single- or multi-line
+      const std::string quote =
+          text.compare(i, 3, std::string(3, c)) == 0 ? std::string(3, c) : std::string(1, c);
+      for (i += quote.size(); i < text.size(); ++i) {
+        if (text[i] == '\n') ++line;
+        if (c == '"' && text[i] == '\\') {
+          ++i;
+          continue;
+        }
+        if (text.compare(i, quote.size(), quote) == 0) {
+          i += quote.size() - 1;
+          break;
+        }
+      }
+      continue;
+    }
+    if (depth == 0 && c == '=') key = trimmed(line_start);
+    if (depth == 0) line_start += c;
+    if (c == '[' || c == '{') {
+      if (++depth > max_toml_nesting) return TooDeep{line, key};
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
+std::string too_deep_message() {
+  return "arrays and inline tables nested deeper than " + std::to_string(max_toml_nesting) +
+         " levels";
+}
+
+}  // namespace hydro::verification
