@@ -5,6 +5,7 @@
 
 #include "solver/choices.hpp"
 #include "solver/error.hpp"
+#include "solver/run_config.hpp"
 
 namespace hydro {
 
@@ -40,7 +41,13 @@ RunResult run_method(const RunConfig& config) {
   for_each_family([&]<class F>() {
     if (F::name != family) return;
     check_memory(config, F::bytes_per_element);
-    result = F::run(config);
+    if (config.threads > 1 && estimated_elements(config) < F::min_elements_for_threads) {
+      RunConfig single = config;  // too small for threads to pay
+      single.threads = 1;
+      result = F::run(single);
+    } else {
+      result = F::run(config);
+    }
   });
   return result;
 }

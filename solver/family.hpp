@@ -8,6 +8,8 @@
 //   static constexpr std::array<double, 3> bytes_per_element;  peak memory per cell or
 //                                                   particle in 1D, 2D, 3D, measured: the
 //                                                   runner refuses a run that would not fit
+//   static constexpr double min_elements_for_threads;  smaller runs use one thread (no
+//                                                   OpenMP region): measured where threads pay
 //   using Options = ...;                            a struct with keys(k) (solver/keys.hpp);
 //                                                   NoOptions when it has none
 //   static RunResult run(const RunConfig& config);  runs config.choice.method, one of its

@@ -7,6 +7,7 @@
 #include "verification/program.hpp"
 
 int main(int argc, char** argv) {
+  hydro::program::wait_passively(argv);
   // GSL's default handler aborts and is not thread-safe to toggle: off once, for the whole
   // process; every GSL call checks its returned status.
   gsl_set_error_handler_off();

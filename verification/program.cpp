@@ -1,5 +1,8 @@
 #include "verification/program.hpp"
 
+#include <unistd.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <new>
@@ -20,6 +23,12 @@ int fail(const CLI::App& app, const std::string& message, int status) {
 }
 
 }  // namespace
+
+void wait_passively(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  setenv("OMP_WAIT_POLICY", "passive", 1);
+  execv("/proc/self/exe", argv);  // returns only on failure: then run as we are
+}
 
 int run(CLI::App& app, int argc, char** argv, const int& status) {
   try {

@@ -7,6 +7,11 @@
 
 namespace hydro::program {
 
+/// OpenMP threads that wait spin by default, which on a loaded machine burns the CPU a run
+/// reports as its cost: unless the user set OMP_WAIT_POLICY, the program runs itself again
+/// with OMP_WAIT_POLICY=passive (libgomp reads it when it loads, before main). Call first.
+void wait_passively(char** argv);
+
 /// Parses argv into `app`, runs the chosen callback, and maps errors to exit statuses.
 /// Callbacks report their own status through `status`.
 int run(CLI::App& app, int argc, char** argv, const int& status);

@@ -38,7 +38,7 @@ void add_run(CLI::App& app, int& status) {
     const SweepPoint point = expand(c, overrides).front();
     Snapshot snap;
     const RunRecord r =
-        run_point(c, point, run_method, make_reference(c), hardware_cores(), true, &snap);
+        run_point(c, point, run_method, make_reference(c), threads_per_run(1), true, &snap);
     std::filesystem::create_directories(opts->out);
     const auto path = std::filesystem::path(opts->out) / (c.name + ".hdf5");
     if (snap.size() > 0) io::write_snapshot(snap, path);

@@ -4,6 +4,7 @@
 #include "verification/converged.hpp"
 #include "verification/fnv1a.hpp"
 
+#include <omp.h>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -19,6 +20,10 @@ namespace hydro::verification {
 
 int hardware_cores() {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+int threads_per_run(int jobs) {
+  return jobs > 1 ? 1 : std::max(1, omp_get_max_threads());
 }
 
 namespace {
@@ -143,7 +148,7 @@ std::vector<RunRecord> run_points(const Case& c, std::span<const SweepPoint> poi
                                   const Scheme& scheme, int jobs, const OnFinished& on_finished) {
   if (jobs <= 0) jobs = hardware_cores();
   const int workers = std::max(1, std::min<int>(jobs, static_cast<int>(points.size())));
-  const int threads = jobs > 1 ? 1 : hardware_cores();
+  const int threads = threads_per_run(jobs);
   const Reference reference = make_reference(c);
   std::vector<RunRecord> records(points.size());
   std::atomic<std::size_t> next{0};  // work distribution only; results go to fixed slots

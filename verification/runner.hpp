@@ -45,4 +45,9 @@ std::string state_hash(const Snapshot& s);
 /// Hardware threads of this machine (at least 1).
 int hardware_cores();
 
+/// OpenMP threads for each run when `jobs` run at once: 1 if jobs > 1 (jobs x threads <=
+/// cores), else OpenMP's maximum (OMP_NUM_THREADS when set, else the cores). A family runs
+/// small runs on one thread whatever this says (min_elements_for_threads).
+int threads_per_run(int jobs);
+
 }  // namespace hydro::verification

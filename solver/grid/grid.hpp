@@ -26,6 +26,9 @@ struct Family {
        {"advection-waf", name, "WAF advection", {.limiter = true}, Equations::advection}}};
   /// Peak memory per cell in 1D, 2D, 3D (MUSCL-Hancock; see sph::Family).
   static constexpr std::array<double, 3> bytes_per_element{320, 320, 320};
+  /// Cells from which a run uses its OpenMP threads: 2 threads were slower at 64^2 cells
+  /// and 1.45x faster at 256^2 (2D MUSCL-Hancock, docs/hardening-2026-12-18.md).
+  static constexpr double min_elements_for_threads = 30000;
   using Options = NoOptions;
   /// Runs one grid simulation of `config` to scene.t_end. Numerical failures end the run
   /// with status unstable and a reason.

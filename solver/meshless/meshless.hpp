@@ -20,6 +20,7 @@ struct Family {
        {"mfm", name, "meshless finite mass: the faces move with the contact", axes}}};
   /// Peak memory per particle in 1D, 2D, 3D at the default eta (MFM, cubic spline; see sph).
   static constexpr std::array<double, 3> bytes_per_element{1200, 4200, 18000};
+  static constexpr double min_elements_for_threads = 2000;  ///< as sph::Family
   using Options = MeshlessOptions;
   /// Runs one MFV or MFM simulation of `config` to scene.t_end, dispatching dimension and
   /// kernel once. Bad input -> Error; numerical failure -> status unstable with a reason.

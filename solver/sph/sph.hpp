@@ -19,6 +19,9 @@ struct Family {
   /// Peak memory per particle in 1D, 2D, 3D at the default eta (cubic spline, lattice, one
   /// thread; docs/hardening-2026-12-18.md), for the estimate before a run (check_memory).
   static constexpr std::array<double, 3> bytes_per_element{800, 2100, 8300};
+  /// Elements from which a run uses its OpenMP threads: measured on 2 cores, 2D Sod, 2
+  /// threads were 1.4x faster at 4,500 particles (docs/hardening-2026-12-18.md).
+  static constexpr double min_elements_for_threads = 2000;
   using Options = SphOptions;
   /// Runs one SPH simulation of `config` to scene.t_end, dispatching dimension and kernel
   /// once. Bad input -> Error; numerical failure -> status unstable with a reason.

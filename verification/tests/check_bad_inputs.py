@@ -13,8 +13,9 @@ verify always gets --out {out} --no-report --jobs 1 unless the command names --o
 
   check_bad_inputs.py --bin DIR TESTDATA            check every file (exit 1 on a mismatch)
   check_bad_inputs.py --bin DIR --classify TESTDATA count outcomes without expectations:
-      clear (exit 2 or 3, one line naming its input), crash (a signal or an abort), hang
-      (over the timeout), silent (exit 0 or 1), unclear (anything else)
+      clear (exit 2 or 3, one line naming its input), refused (exit 1, the run failed at once
+      with the expected reason), crash (a signal or an abort), hang (over the timeout), silent
+      (exit 0 or 1 otherwise), unclear (anything else)
 """
 import argparse
 import os
@@ -93,12 +94,14 @@ def check(path, bindir):
 
 
 def classify(path, bindir):
-    _, program, status, err = run(path, bindir)
+    fields, program, status, err = run(path, bindir)
     lines = err.splitlines()
     if status is None:
         return "hang"
     if status < 0 or status in (134, 136, 139):
         return "crash"
+    if status == 1 and any(fields.get("expect", "?") in line for line in lines):
+        return "refused"  # the case ran and the run failed at once with its reason
     if status in (0, 1):
         return "silent"
     if status in (2, 3) and len(lines) == 1 and lines[0].startswith(program + ": "):
