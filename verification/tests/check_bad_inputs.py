@@ -59,7 +59,8 @@ def run(path, bindir):
         args, program = command_of(path, fields, bindir, out)
         env = dict(os.environ, OMP_WAIT_POLICY="passive")
         try:
-            p = subprocess.run(args, capture_output=True, timeout=TIMEOUT_S, env=env)
+            # In a fresh folder: an input that writes where it should not writes there.
+            p = subprocess.run(args, capture_output=True, timeout=TIMEOUT_S, env=env, cwd=tmp)
         except subprocess.TimeoutExpired:
             return fields, program, None, ""
         return fields, program, p.returncode, p.stderr.decode("utf-8", "replace")
@@ -115,6 +116,7 @@ def main():
     ap.add_argument("--classify", action="store_true")
     ap.add_argument("testdata")
     a = ap.parse_args()
+    a.bin, a.testdata = os.path.abspath(a.bin), os.path.abspath(a.testdata)
     files = sorted(os.path.join(a.testdata, f) for f in os.listdir(a.testdata)
                    if f != "valid.toml" and not os.path.isdir(os.path.join(a.testdata, f)))
     if a.classify:

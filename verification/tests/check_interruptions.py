@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """verify loses no result when it is disturbed: two processes on one output folder, kill -9
 mid-sweep and a rerun, SIGINT / SIGTERM mid-sweep (exit 130 / 143) and a rerun, and a full
-disk (RLIMIT_FSIZE) that leaves no partial file and exits 3.
+disk (RLIMIT_FSIZE) that leaves no partial file and exits 3; and OpenMP's passive waiting
+when the user set no policy.
 
   check_interruptions.py VERIFY
 """
@@ -115,6 +116,27 @@ def killed_then_rerun(verify, case, tmp, sig, status):
     check(reused(err) == len(kept), f"signal {sig}: the rerun reuses the {len(kept)} finished runs")
 
 
+def waits_passively(verify, case, tmp):
+    """Without OMP_WAIT_POLICY, verify runs itself again with the passive policy."""
+    env = {k: v for k, v in os.environ.items() if k != "OMP_WAIT_POLICY"}
+    a = subprocess.Popen([verify, "--case", case, "--out", os.path.join(tmp, "passive"),
+                          "--no-report", "--jobs", "1"], stdout=subprocess.DEVNULL,
+                         stderr=subprocess.DEVNULL, env=env)
+    seen = b""
+    for _ in range(200):
+        try:
+            with open(f"/proc/{a.pid}/environ", "rb") as f:
+                seen = f.read()
+        except OSError:
+            break
+        if b"OMP_WAIT_POLICY=passive" in seen.split(b"\0"):
+            break
+        time.sleep(0.01)
+    a.kill()
+    a.wait()
+    check(b"OMP_WAIT_POLICY=passive" in seen.split(b"\0"), "verify waits passively by default")
+
+
 def full_disk(verify, case, tmp):
     out = os.path.join(tmp, "full")
 
@@ -144,6 +166,7 @@ def main():
         killed_then_rerun(verify, case, tmp, signal.SIGINT, 130)
         killed_then_rerun(verify, case, tmp, signal.SIGTERM, 143)
         full_disk(verify, case, tmp)
+        waits_passively(verify, case, tmp)
     print(f"{len(failures)} failures" if failures else "every disturbance kept every result")
     return 1 if failures else 0
 
