@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "verification/converged.hpp"
@@ -116,9 +117,35 @@ RunRecord record_from_json(const json& j) {
   }
 }
 
+namespace {
+
+/// The scene as the case resolved it (DESIGN: gamma, box, boundaries, initial state,
+/// sources, reference), nested by the dotted keys: {"gamma": 1.4, "initial": {"left": ...}}.
+json scene_json(const Case& c) {
+  static const std::set<std::string> scene_keys{"dimension", "gamma",   "t_end",   "box",
+                                                "boundary",  "initial", "sources", "reference"};
+  json scene = json::object();
+  for (const auto& [key, text] : c.resolved) {
+    if (!scene_keys.count(key.substr(0, key.find('.')))) continue;
+    json* at = &scene;
+    std::size_t start = 0;
+    for (auto dot = key.find('.'); dot != std::string::npos; dot = key.find('.', start)) {
+      at = &(*at)[key.substr(start, dot - start)];
+      start = dot + 1;
+    }
+    // The resolved values are TOML scalars and arrays of them, which JSON reads alike.
+    (*at)[key.substr(start)] = json::parse(text, nullptr, false);
+    if ((*at)[key.substr(start)].is_discarded()) (*at)[key.substr(start)] = text;
+  }
+  return scene;
+}
+
+}  // namespace
+
 json results_json(const Case& c, const ResultsHeader& h, std::span<const RunRecord> runs,
                   std::span<const Fit> fits, std::span<const Verdict> verdicts) {
   json j;
+  j["scene"] = scene_json(c);
   j["case"] = c.name;
   j["description"] = c.description;
   j["type"] = name_of(case_type_names, c.type);

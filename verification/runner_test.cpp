@@ -231,6 +231,16 @@ TEST(Verify, ResultsFilesHaveTheDesignKeys) {
                         "status", "reason", "steps", "wall_s", "cpu_s", "peak_rss_mb", "errors"})
     EXPECT_TRUE(j["runs"][0].contains(k)) << k;
   EXPECT_TRUE(j["runs"][0]["kernel"].is_null());  // grid-godunov uses no kernel
+  // The scene as resolved (valid.toml's values, x0 its default).
+  const auto& scene = j["scene"];
+  EXPECT_EQ(scene["gamma"], 1.4);
+  EXPECT_EQ(scene["boundary"], "transmissive");
+  EXPECT_EQ(scene["box"], nlohmann::json::array({1.0}));
+  EXPECT_EQ(scene["initial"]["type"], "riemann");
+  EXPECT_EQ(scene["initial"]["x0"], 0.5);
+  EXPECT_EQ(scene["initial"]["right"]["rho"], 0.125);
+  EXPECT_EQ(scene["reference"]["type"], "exact-riemann");
+  EXPECT_FALSE(scene.contains("sweep"));
   for (const char* k : {"method", "kernel", "eta", "field", "norm", "order", "order_stderr"})
     EXPECT_TRUE(j["fits"][0].contains(k)) << k;
   const std::string csv = read(out / c.name / "results.csv");
