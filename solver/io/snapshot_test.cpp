@@ -190,8 +190,12 @@ void replace_dataset(const std::filesystem::path& path, const char* name,
     hid_t type = as_string ? H5Tcopy(H5T_C_S1) : H5Tcopy(H5T_NATIVE_DOUBLE);
     if (as_string) H5Tset_size(type, 8);
     hid_t d = H5Dcreate2(part, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (!values.empty())
+    if (!values.empty()) {
+      hsize_t count = 1;
+      for (hsize_t e : dims) count *= e;
+      ASSERT_EQ(values.size(), count) << name;
       H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+    }
     H5Dclose(d);
     H5Tclose(type);
     H5Sclose(space);
@@ -255,7 +259,7 @@ TEST(Snapshot, DamagedDatasetsAreErrorsNamingThem) {
               replace_dataset(path, "Masses", {n, 1, 1}, {});
             }),
             file + "Masses': rank 3");
-  EXPECT_EQ(message([&] { replace_dataset(path, "Masses", {n + 1}, column(1, 0)); }),
+  EXPECT_EQ(message([&] { replace_dataset(path, "Masses", {n + 1}, std::vector(n + 1, 0.5)); }),
             file + "Masses': shape 5 x 1, expected 4 x 1");
   // Declared but never written: HDF5 would return fill values for a billion rows.
   EXPECT_EQ(message([&] {
