@@ -22,6 +22,7 @@ void apply_set(Value& root, const std::string& set) {
     throw Error("--set '" + set + "': expected dotted.key=value");
   const std::string key = set.substr(0, eq), text = set.substr(eq + 1);
   if (too_deep(text)) throw Error("--set: key '" + key + "': " + too_deep_message());
+  if (not_utf8(set)) throw Error("--set: key '" + key + "': not UTF-8 text (or a NUL byte)");
   Value value;
   try {
     std::istringstream is("v = " + text);
@@ -180,6 +181,8 @@ Case load_case(const std::filesystem::path& path, const std::vector<std::string>
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (text.size() > max_case_file_bytes)
     throw Error(file + ": larger than " + std::to_string(max_case_file_bytes) + " bytes");
+  if (const auto line = not_utf8(text))
+    throw Error(file + ":" + std::to_string(*line) + ": not UTF-8 text (or a NUL byte)");
   if (const auto deep = too_deep(text))
     throw Error(file + ":" + std::to_string(deep->line) + ": key '" + deep->key +
                 "': " + too_deep_message());

@@ -59,4 +59,30 @@ std::string too_deep_message() {
          " levels";
 }
 
+std::optional<int> not_utf8(const std::string& text) {
+  int line = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') ++line;
+    if (c == 0) return line;
+    // The length of the sequence from its lead byte, and the smallest code point it may hold.
+    const std::size_t n = c < 0x80           ? 1
+                          : (c >> 5) == 0x6  ? 2
+                          : (c >> 4) == 0xe  ? 3
+                          : (c >> 3) == 0x1e ? 4
+                                             : 0;
+    if (n == 0 || i + n > text.size()) return line;
+    unsigned long code = n == 1 ? c : c & (0x7f >> n);
+    for (std::size_t k = 1; k < n; ++k) {
+      const auto b = static_cast<unsigned char>(text[i + k]);
+      if ((b >> 6) != 0x2) return line;
+      code = code << 6 | (b & 0x3f);
+    }
+    static constexpr unsigned long smallest[5] = {0, 0, 0x80, 0x800, 0x10000};
+    if (code < smallest[n] || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff)) return line;
+    i += n;
+  }
+  return std::nullopt;
+}
+
 }  // namespace hydro::verification

@@ -26,4 +26,8 @@ std::optional<TooDeep> too_deep(const std::string& text);
 /// The message for it: "arrays and inline tables nested deeper than 16 levels".
 std::string too_deep_message();
 
+/// The line of the first byte of `text` that is not UTF-8 (TOML's encoding) or is a NUL, if
+/// any (toml11 mis-sizes strings on some invalid UTF-8 and throws std::length_error).
+std::optional<int> not_utf8(const std::string& text);
+
 }  // namespace hydro::verification
