@@ -18,7 +18,7 @@ RunResult run_in(const RunConfig& config) {
 template <template <class> class Simulation>
 RunResult run_in_dimension(const RunConfig& config) {
   return with_dimension(config.scene.dimension,
-                                 [&]<int D>() { return run_in<Simulation, D>(config); });
+                        [&]<int D>() { return run_in<Simulation, D>(config); });
 }
 
 }  // namespace hydro::particles
