@@ -174,13 +174,16 @@ std::vector<std::string_view> ConvergedGridSpec::grid_euler_methods() {
 Case load_case(const std::filesystem::path& path, const std::vector<std::string>& sets) {
   const std::string file = path.string();
   if (!std::filesystem::is_regular_file(path)) throw Error(file + ": no such case file");
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw Error(file + ": cannot read: " + ec.message());
+  if (size > max_case_file_bytes)
+    throw Error(file + ": larger than " + std::to_string(max_case_file_bytes) + " bytes");
   std::ifstream in(path, std::ios::binary);
-  std::string text(max_case_file_bytes + 1, '\0');
+  std::string text(static_cast<std::size_t>(size), '\0');  // sized by the file, not the limit
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw Error(file + ": cannot read");
   text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > max_case_file_bytes)
-    throw Error(file + ": larger than " + std::to_string(max_case_file_bytes) + " bytes");
   if (const auto line = not_utf8(text))
     throw Error(file + ":" + std::to_string(*line) + ": not UTF-8 text (or a NUL byte)");
   if (const auto deep = too_deep(text))
