@@ -83,25 +83,6 @@ void write_field(hid_t group, const char* name, hid_t type, const std::vector<T>
   write_dataset(group, name, type, values.data(), n, columns, path);
 }
 
-void write_contents(const Snapshot& s, hid_t file, const std::filesystem::path& path);
-
-/// The bytes of the HDF5 file of `s`, built in memory (HDF5's core driver): HDF5 itself never
-/// touches the disk, so a full disk cannot leave its library with a half-closed file.
-std::string file_image(const Snapshot& s, const std::filesystem::path& path) {
-  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  if (H5Pset_fapl_core(fapl.get(), 1 << 20, false) < 0)
-    throw Error(where(path) + ": cannot set up HDF5's in-memory driver");
-  Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
-  if (!f.valid()) throw Error(where(path) + ": cannot create the HDF5 file in memory");
-  write_contents(s, f.get(), path);
-  if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) throw Error(where(path) + ": cannot flush");
-  const ssize_t size = H5Fget_file_image(f.get(), nullptr, 0);
-  std::string image(size > 0 ? static_cast<std::size_t>(size) : 0, '\0');
-  if (size <= 0 || H5Fget_file_image(f.get(), image.data(), image.size()) != size)
-    throw Error(where(path) + ": cannot take the HDF5 file image");
-  return image;
-}
-
 void write_contents(const Snapshot& s, hid_t file, const std::filesystem::path& path) {
   const std::size_t n = s.size();
   {
@@ -142,6 +123,23 @@ void write_contents(const Snapshot& s, hid_t file, const std::filesystem::path& 
     Handle grid(H5Gcreate2(file, "Grid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     write_attribute(grid.get(), "Shape", H5T_NATIVE_INT, s.grid_shape.data(), 3, path);
   }
+}
+
+/// The bytes of the HDF5 file of `s`, built in memory (HDF5's core driver): HDF5 itself never
+/// touches the disk, so a full disk cannot leave its library with a half-closed file.
+std::string file_image(const Snapshot& s, const std::filesystem::path& path) {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (H5Pset_fapl_core(fapl.get(), 1 << 20, false) < 0)
+    throw Error(where(path) + ": cannot set up HDF5's in-memory driver");
+  Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
+  if (!f.valid()) throw Error(where(path) + ": cannot create the HDF5 file in memory");
+  write_contents(s, f.get(), path);
+  if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) throw Error(where(path) + ": cannot flush");
+  const ssize_t size = H5Fget_file_image(f.get(), nullptr, 0);
+  std::string image(size > 0 ? static_cast<std::size_t>(size) : 0, '\0');
+  if (size <= 0 || H5Fget_file_image(f.get(), image.data(), image.size()) != size)
+    throw Error(where(path) + ": cannot take the HDF5 file image");
+  return image;
 }
 
 [[noreturn]] void dataset_error(const std::filesystem::path& path, const std::string& name,
