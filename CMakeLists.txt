@@ -11,11 +11,11 @@ endif()
 
 option(HYDRO_WERROR "Treat compiler warnings as errors" OFF)
 option(HYDRO_BENCHMARKS "Build the Google Benchmarks in solver/bench" ON)
-option(HYDRO_FUZZ "Build the libFuzzer targets in verification/fuzz (clang; preset fuzz)" OFF)
+option(HYDRO_FUZZ "Build the libFuzzer targets in verification/fuzz (clang; preset sanitize)" OFF)
 if(HYDRO_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "HYDRO_FUZZ needs clang's libFuzzer: configure with "
-                        "CMAKE_CXX_COMPILER=clang++-14 (as the preset fuzz does)")
+                        "CMAKE_CXX_COMPILER=clang++-14 (as the preset sanitize does)")
   endif()
   # Coverage instrumentation of every object, so that the fuzz targets see the branches of the
   # libraries they call; only the fuzz targets link libFuzzer itself (-fsanitize=fuzzer).

@@ -19,8 +19,8 @@ namespace {
 using testing::riemann_config;
 using testing::riemann_l1_rho;
 
-constexpr std::string kSolvers[] = {"exact", "hllc", "trrs", "tsrs"};
-constexpr std::string kMethods[] = {"grid-godunov", "grid-muscl", "grid-waf"};
+const std::string kSolvers[] = {"exact", "hllc", "trrs", "tsrs"};
+const std::string kMethods[] = {"grid-godunov", "grid-muscl", "grid-waf"};
 
 std::string label(std::string m, std::string s, std::string l) {
   return std::string(m) + "/" + std::string(s) + "/" + std::string(l);
@@ -187,7 +187,7 @@ TEST(GridEuler, CircularExplosionIsSymmetric) {
   };
   const int n = 64;
   const auto rho = explosion(n), fine = explosion(2 * n);
-  const auto at = [n](const std::vector<double>& f, int i, int j) {
+  const auto at = [](const std::vector<double>& f, int i, int j) {
     return f[static_cast<std::size_t>(j * n + i)];
   };
   double mirror = 0, rotation = 0, resolution = 0;

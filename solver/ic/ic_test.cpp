@@ -248,8 +248,9 @@ TEST(ProfileIc, MassCoordinateToRoundOffAndSpacingFollowsTheDensity) {
               << pc.name << " n = " << n << " i = " << i;
         for (std::size_t i = 0; i + 1 < column.size(); ++i) {
           const double dx = column[i + 1] - column[i];
-          if (std::any_of(pc.kinks.begin(), pc.kinks.end(),
-                          [&](double k) { return column[i] < k && k < column[i + 1]; }))
+          if (std::any_of(pc.kinks.begin(), pc.kinks.end(), [&, &column = column](double k) {
+                return column[i] < k && k < column[i + 1];
+              }))
             continue;  // rho' jumps inside: an O(dx) error, not O(dx^2)
           const double rho_mid = profile->density(0.5 * (column[i] + column[i + 1]));
           const double q = pc.max_curvature * dx * dx / 24;

@@ -327,10 +327,13 @@ requires(K::dimension == Dim) class Driver {
     // Each pair's term once, by its lower index (ghosts come after the real particles); a
     // NumericalFailure of a pair (a Riemann solver that does not converge) names that particle.
     terms_.resize(pass_.index.size());
+    constexpr bool batched = requires(std::span<const Pair<Dim>> pairs) {
+      s.force_terms(p, pairs, nullptr);
+    };
     parallel_for_with<std::vector<Pair<Dim>>>(n, options_.threads, [&](auto& pairs, long ii) {
       const auto i = static_cast<std::size_t>(ii);
       try {
-        if constexpr (requires { s.force_terms(p, std::span<const Pair<Dim>>(pairs), nullptr); }) {
+        if constexpr (batched) {
           // The lists ascend in j: the pairs j > i are the end of i's entries.
           std::size_t first = pass_.offset[i + 1];
           pairs.clear();
