@@ -2,10 +2,18 @@
 #include "solver/io/snapshot.hpp"
 
 #include <hdf5.h>
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
+#include <cstring>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <string>
 #include <system_error>
@@ -14,7 +22,11 @@
 #include <vector>
 
 #include "solver/error.hpp"
+#include "solver/interrupt.hpp"
 #include "solver/io/atomic_file.hpp"
+
+// Set by the sanitizers' runtime when linked in (absent, so null, otherwise).
+extern "C" void __sanitizer_set_death_callback(void (*callback)()) __attribute__((weak));
 
 namespace hydro::io {
 namespace {
@@ -152,11 +164,18 @@ std::string file_image(const Snapshot& s, const std::filesystem::path& path) {
   throw Error(where(path) + ": attribute '" + name + "': " + what);
 }
 
-/// True for a stored type that converts to a number (integer or floating point).
-bool numeric(hid_t type_of_object) {
+/// Why a stored type does not convert to a number, or nullopt when it does: an integer or
+/// floating-point type of at most 16 bytes (a damaged type can claim any size, and HDF5
+/// allocates its conversion buffer by that size: gigabytes for a small file).
+std::optional<std::string> not_a_number_type(hid_t type_of_object) {
   Handle type(type_of_object, H5Tclose);
   const H5T_class_t c = H5Tget_class(type.get());
-  return c == H5T_INTEGER || c == H5T_FLOAT;
+  if (c != H5T_INTEGER && c != H5T_FLOAT) return "not numbers";
+  const std::size_t bytes = H5Tget_size(type.get()), bits = H5Tget_precision(type.get());
+  if (bytes < 1 || bytes > 16 || bits < 1 || bits > 8 * bytes)
+    return "a stored number type of " + std::to_string(bytes) + " bytes and " +
+           std::to_string(bits) + " bits (at most 16 bytes)";
+  return std::nullopt;
 }
 
 /// Reads attribute `name` of `obj` (in group `group`) as `count` values of `type`; nullopt
@@ -169,8 +188,9 @@ std::optional<std::vector<T>> read_attribute(hid_t obj, const char* group, const
   const std::string full = std::string(group) + "/" + name;
   if (H5Aexists(obj, name) <= 0) return std::nullopt;
   Handle attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
-  if (!attr.valid() || !numeric(H5Aget_type(attr.get())))
-    attribute_error(path, full, "not a number");
+  if (!attr.valid()) attribute_error(path, full, "cannot open");
+  if (const auto why = not_a_number_type(H5Aget_type(attr.get())))
+    attribute_error(path, full, *why == "not numbers" ? "not a number" : *why);
   Handle space(H5Aget_space(attr.get()), H5Sclose);
   const hssize_t stored = H5Sget_simple_extent_npoints(space.get());
   if (stored != 1 && stored != static_cast<hssize_t>(count))
@@ -210,7 +230,7 @@ std::optional<std::vector<T>> read_dataset(hid_t group, std::initializer_list<co
     if (H5Lexists(group, name, H5P_DEFAULT) <= 0) continue;
     Handle set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
     if (!set.valid()) dataset_error(path, name, "cannot open");
-    if (!numeric(H5Dget_type(set.get()))) dataset_error(path, name, "not numbers");
+    if (const auto why = not_a_number_type(H5Dget_type(set.get()))) dataset_error(path, name, *why);
     const auto dims = extent(set.get(), path, name);
     if (dims[0] != n || dims[1] != columns)
       dataset_error(path, name,
@@ -378,6 +398,138 @@ Snapshot read_file(const std::filesystem::path& path, Needs needs) {
   check_physical(s, path);
   return s;
 }
+
+/// read_file with HDF5's own error printing off (its errors become Error).
+Snapshot read_quietly(const std::filesystem::path& path, Needs needs) {
+  H5E_auto2_t func = nullptr;
+  void* data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &func, &data);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  try {
+    Snapshot s = read_file(path, needs);
+    H5Eset_auto2(H5E_DEFAULT, func, data);
+    return s;
+  } catch (...) {
+    H5Eset_auto2(H5E_DEFAULT, func, data);
+    throw;
+  }
+}
+
+std::string errno_text() {
+  return std::strerror(errno);
+}
+
+/// In a child that may crash: die of the signal itself, without the handlers the parent
+/// installed (a sanitizer's report, a fuzzer's crash artifact, the stop flag).
+void quiet_death() {
+  for (const int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGINT, SIGTERM})
+    std::signal(s, SIG_DFL);
+  if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(nullptr);
+}
+
+/// A snapshot as bytes, member by member (what a reading child sends its parent).
+struct Bytes {
+  std::string text;
+  std::size_t at = 0;  ///< where get() reads next
+
+  template <class T>
+  void put(const T& value) {
+    if constexpr (requires(T & v) { v.resize(0); }) {  // a vector: its length, then its elements
+      put(value.size());
+      text.append(reinterpret_cast<const char*>(value.data()), value.size() * sizeof(value[0]));
+    } else {
+      text.append(reinterpret_cast<const char*>(&value), sizeof value);
+    }
+  }
+  template <class T>
+  void get(T& value) {
+    if constexpr (requires(T & v) { v.resize(0); }) {
+      std::size_t n = 0;
+      get(n);
+      if (n > (text.size() - at) / sizeof(value[0])) throw Error("snapshot transfer: truncated");
+      value.resize(n);
+      take(value.data(), n * sizeof(value[0]));
+    } else {
+      take(&value, sizeof value);
+    }
+  }
+
+ private:
+  void take(void* to, std::size_t bytes) {
+    if (bytes > text.size() - at) throw Error("snapshot transfer: truncated");
+    std::memcpy(to, text.data() + at, bytes);
+    at += bytes;
+  }
+};
+
+/// Calls f on every member of a snapshot, in one fixed order (that of the transfer).
+template <class S, class F>
+void for_each_member(S& s, F f) {
+  f(s.dimension), f(s.time), f(s.box), f(s.grid_shape), f(s.coordinates), f(s.velocities);
+  f(s.masses), f(s.densities), f(s.internal_energies), f(s.pressures), f(s.smoothing_lengths);
+  f(s.ids);
+}
+
+/// Runs `child` in a forked process and returns the bytes it wrote to its pipe, or nullopt
+/// and `why` (died of a signal, an exit status, still running after `seconds`).
+template <class Child>
+std::optional<std::string> in_child_process(Child child, std::string& why, double seconds) {
+  int fds[2];
+  if (::pipe(fds) != 0) throw EnvironmentError("cannot create a pipe: " + errno_text());
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw EnvironmentError("cannot fork a process to read an HDF5 file: " + errno_text());
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    quiet_death();
+    const std::string bytes = child();
+    for (std::size_t done = 0; done < bytes.size();) {
+      const ssize_t n = ::write(fds[1], bytes.data() + done, bytes.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) ::_exit(1);
+      done += static_cast<std::size_t>(n);
+    }
+    ::_exit(0);  // no exit handlers, no flushing of the parent's buffers
+  }
+  ::close(fds[1]);
+  std::string bytes;
+  char buffer[1 << 16];
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  bool late = false;
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    pollfd pfd{fds[0], POLLIN, 0};
+    const int ready = left.count() > 0 ? ::poll(&pfd, 1, static_cast<int>(left.count())) : 0;
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) {
+      late = true;
+      ::kill(pid, SIGKILL);
+      break;
+    }
+    const ssize_t got = ::read(fds[0], buffer, sizeof buffer);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) break;
+    bytes.append(buffer, static_cast<std::size_t>(got));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (late) {
+    why = "was still reading after " + std::to_string(static_cast<int>(seconds)) + " s";
+  } else if (WIFSIGNALED(status)) {
+    why = "died of signal " + std::to_string(WTERMSIG(status));
+  } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes.empty()) {
+    why = "ended with exit status " + std::to_string(WEXITSTATUS(status));
+  } else {
+    return bytes;
+  }
+  return std::nullopt;
+}
 }  // namespace
 
 void write_snapshot(const Snapshot& snapshot, const std::filesystem::path& path) {
@@ -400,19 +552,45 @@ void write_snapshot(const Snapshot& snapshot, const std::filesystem::path& path)
 }
 
 Snapshot read_snapshot(const std::filesystem::path& path, Needs needs) {
-  std::lock_guard lock(hdf5_lock());
-  H5E_auto2_t func = nullptr;
-  void* data = nullptr;
-  H5Eget_auto2(H5E_DEFAULT, &func, &data);
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  try {
-    Snapshot s = read_file(path, needs);
-    H5Eset_auto2(H5E_DEFAULT, func, data);
-    return s;
-  } catch (...) {
-    H5Eset_auto2(H5E_DEFAULT, func, data);
-    throw;
+  std::lock_guard lock(hdf5_lock());  // and no other thread is inside HDF5 when the child forks
+  std::error_code no_size;
+  const auto size = std::filesystem::file_size(path, no_size);
+  const double seconds = 60 + (no_size ? 0 : static_cast<double>(size) / 20e6);  // 20 MB/s
+  std::string why;
+  const auto bytes = in_child_process(
+      [&] {
+        Bytes b;
+        try {
+          const Snapshot s = read_quietly(path, needs);
+          b.put('s');
+          for_each_member(s, [&](const auto& m) { b.put(m); });
+        } catch (const Error& e) {
+          b.text = std::string("e") + e.what();
+        } catch (const std::bad_alloc&) {
+          b.text = "m";
+        } catch (const std::exception& e) {
+          b.text = where(path) + ": cannot read: " + e.what();
+          b.text.insert(0, "e");
+        }
+        return b.text;
+      },
+      why, seconds);
+  if (!bytes) {
+    throw_if_interrupted();  // a stop signal reaches the child too
+    throw Error(where(path) + ": the HDF5 library failed on this file (its reading process " + why +
+                "): the file is damaged or not HDF5");
   }
+  if ((*bytes)[0] == 'e') throw Error(bytes->substr(1));
+  if ((*bytes)[0] == 'm') throw std::bad_alloc();
+  Bytes b{*bytes, 1};
+  Snapshot s;
+  for_each_member(s, [&](auto& m) { b.get(m); });
+  return s;
+}
+
+Snapshot read_snapshot_in_this_process(const std::filesystem::path& path, Needs needs) {
+  std::lock_guard lock(hdf5_lock());
+  return read_quietly(path, needs);
 }
 
 }  // namespace hydro::io

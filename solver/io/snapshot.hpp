@@ -22,6 +22,15 @@ enum class Needs { particles, state };
 /// type, shape, finiteness and physical range of every dataset it reads (coordinates inside
 /// the box; masses, densities, smoothing lengths > 0; energies, pressures >= 0). Throws Error
 /// "FILE: dataset 'PartType0/X': what" (or attribute 'Header/X') naming the first problem.
+/// The file is read by a child process that sends the snapshot back: HDF5 1.10 trusts the sizes
+/// and offsets a file stores, and on some damaged files reads or writes out of bounds inside
+/// the library (found by fuzzing), which then ends that child, not this process: Error
+/// "FILE: the HDF5 library failed on this file (...)".
 Snapshot read_snapshot(const std::filesystem::path& path, Needs needs = Needs::particles);
+
+/// read_snapshot in this process, for files on which HDF5 is known not to fail (the fuzz
+/// target runs it on every input read_snapshot's child survived).
+Snapshot read_snapshot_in_this_process(const std::filesystem::path& path,
+                                       Needs needs = Needs::particles);
 
 }  // namespace hydro::io

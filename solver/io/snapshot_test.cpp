@@ -177,18 +177,22 @@ TEST(Snapshot, MissingOrInconsistentDatasetIsAnErrorNamingIt) {
   EXPECT_NE(m.find(path.string()), std::string::npos) << m;
 }
 
-/// Rewrites dataset PartType0/`name` of `path` with extent `dims` as doubles `values` (or as
-/// strings); no `dims` deletes it, no `values` declares the extent without storing anything.
+/// How replace_dataset stores its values: doubles, 8-byte strings, or floats padded to 64 bytes
+/// (a legal HDF5 type no reader should convert).
+enum class Stored { doubles, strings, wide_floats };
+
+/// Rewrites dataset PartType0/`name` of `path` with extent `dims` as `values` stored as
+/// `stored`; no `dims` deletes it, no `values` declares the extent without storing anything.
 void replace_dataset(const std::filesystem::path& path, const char* name,
                      const std::vector<hsize_t>& dims, const std::vector<double>& values,
-                     bool as_string = false) {
+                     Stored stored = Stored::doubles) {
   hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   hid_t part = H5Gopen2(f, "PartType0", H5P_DEFAULT);
   if (H5Lexists(part, name, H5P_DEFAULT) > 0) H5Ldelete(part, name, H5P_DEFAULT);
   if (!dims.empty()) {
     hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
-    hid_t type = as_string ? H5Tcopy(H5T_C_S1) : H5Tcopy(H5T_NATIVE_DOUBLE);
-    if (as_string) H5Tset_size(type, 8);
+    hid_t type = H5Tcopy(stored == Stored::strings ? H5T_C_S1 : H5T_NATIVE_DOUBLE);
+    if (stored != Stored::doubles) H5Tset_size(type, stored == Stored::strings ? 8 : 64);
     hid_t d = H5Dcreate2(part, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     if (!values.empty()) {
       hsize_t count = 1;
@@ -253,8 +257,10 @@ TEST(Snapshot, DamagedDatasetsAreErrorsNamingThem) {
             file + "Pressures': row 0 is -0.001000, must be >= 0");
   EXPECT_EQ(message([&] { replace_dataset(path, "SmoothingLengths", {n}, column(0, 0)); }),
             file + "SmoothingLengths': row 0 is 0.000000, must be > 0");
-  EXPECT_EQ(message([&] { replace_dataset(path, "Masses", {n}, {}, true); }),
+  EXPECT_EQ(message([&] { replace_dataset(path, "Masses", {n}, {}, Stored::strings); }),
             file + "Masses': not numbers");
+  EXPECT_EQ(message([&] { replace_dataset(path, "Masses", {n}, {}, Stored::wide_floats); }),
+            file + "Masses': a stored number type of 64 bytes and 64 bits (at most 16 bytes)");
   EXPECT_EQ(message([&] {
               replace_dataset(path, "Masses", {n, 1, 1}, {});
             }),
@@ -270,6 +276,32 @@ TEST(Snapshot, DamagedDatasetsAreErrorsNamingThem) {
               H5Fclose(f);
             }),
             file + "Coordinates': its storage holds fewer values than its shape");
+}
+
+// Damaged files found by fuzzing on which HDF5 1.10 itself reads or writes out of bounds
+// (SIGSEGV or heap overflow inside the library): each ends as an Error naming the file, and
+// this process lives on. (A release build crashes on four of the five when read in process.)
+TEST(Snapshot, FilesThatCrashTheHdf5LibraryAreErrorsNamingThem) {
+  const auto folder =
+      std::filesystem::path(HYDRO_SOURCE_DIR) / "verification/fuzz/regressions/snapshot";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with("hdf5-segv-") && !name.starts_with("hdf5-heap-overflow-")) continue;
+    ++files;
+    try {
+      read_snapshot(entry.path());
+      ADD_FAILURE() << name << ": read without an error";
+    } catch (const Error& e) {
+      EXPECT_TRUE(std::string(e.what()).starts_with(entry.path().string() + ": ")) << e.what();
+    }
+  }
+  EXPECT_EQ(files, 5);
+  // The good file after them reads as ever (no state of the library was damaged here).
+  const auto path = temp_file("after_crashes.hdf5");
+  const Snapshot s = random_snapshot(9, 1);
+  write_snapshot(s, path);
+  expect_equal(s, read_snapshot(path));
 }
 
 TEST(Snapshot, H5pyReadsTheLayout) {
