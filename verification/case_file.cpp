@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <toml.hpp>
@@ -23,6 +24,15 @@ void apply_set(Value& root, const std::string& set) {
   const std::string key = set.substr(0, eq), text = set.substr(eq + 1);
   if (too_deep(text)) throw Error("--set: key '" + key + "': " + too_deep_message());
   if (not_utf8(set)) throw Error("--set: key '" + key + "': not UTF-8 text (or a NUL byte)");
+  // A --set is one line of text (TOML strings cannot hold control characters but tab).
+  const auto control = std::find_if(set.begin(), set.end(), [](unsigned char ch) {
+    return (ch < 0x20 && ch != '\t') || ch == 0x7f;
+  });
+  if (control != set.end()) {
+    char code[8];
+    std::snprintf(code, sizeof code, "0x%02X", static_cast<unsigned char>(*control));
+    throw Error("--set: key '" + key + "': control character " + code + " (a --set is one line)");
+  }
   Value value;
   try {
     std::istringstream is("v = " + text);
