@@ -1,4 +1,4 @@
-# libFuzzer targets (HYDRO_FUZZ, clang; the fuzz preset): each reads its input as the file or
+# libFuzzer targets (HYDRO_FUZZ, clang; the sanitize preset): each reads its input as the file or
 # text a program reads, and takes hydro::Error (bad input) as the expected outcome; a crash, an
 # ASan / UBSan / LeakSanitizer report, another exception or a timeout is a finding. README.md
 # beside this file says how to run them (ci/fuzz) and how a finding becomes a regression input.
@@ -52,7 +52,3 @@ hydro_fuzz_target(ascii_ic DICT ${here}/ascii_ic.dict)
 hydro_fuzz_target(riemann DICT ${here}/riemann.dict)
 add_dependencies(fuzz_targets fuzz_snapshot_seeds)
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/targets.tsv CONTENT "${manifest}")
-
-# The dictionary of the loader targets is current with the key table.
-add_test(NAME fuzz_case_keys_dict_current COMMAND ${here}/make_dict.sh --check $<TARGET_FILE:verify>)
-set_tests_properties(fuzz_case_keys_dict_current PROPERTIES LABELS unit)

@@ -4,7 +4,7 @@
 # the table headers it lives under ([a.b], [[a.b]] for arrays of tables, [sweep.METHOD] per
 # method), every name a case can use (quoted, as TOML strings), and a few TOML tokens. With
 # --check it changes nothing and exits 1 when the file differs from what verify prints now
-# (ctest runs it).
+# (ci/update-docs calls it, and ctest docs_current with --check).
 # Usage: verification/fuzz/make_dict.sh [--check] [VERIFY]
 #        (VERIFY: default build/release/verification/verify)
 set -euo pipefail
