@@ -369,6 +369,10 @@ class Report:
         self.heading(f"Case {res['case']}", 1)
         self.text(res.get("description", ""))
         self.text(f"Command: {res['command']}  (git {res['git']}, version {res.get('version', '')})")
+        if res["runs"]:
+            weight = {"volume": "volume-weighted (each element by m / rho, or its cell volume)",
+                      "particle": "the plain mean over particles or cells (compare.weight = particle)"}
+            self.text(f"Error norms L1, L2: {weight[res.get('weight', 'volume')]}.")
         self.reference_run()
         if res["runs"]:
             self.series()

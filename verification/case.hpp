@@ -72,9 +72,16 @@ struct SeriesSpec {
   }
 };
 
+/// How the elements weigh in the L1 and L2 norms: by the volume each stands for (m / rho, the
+/// cell volume), or each the same (the particle mean of SWIFT's and PySPH's published errors).
+enum class Weight { volume, particle };
+inline constexpr NameTable<Weight, 2> weight_names{
+    {{"volume", Weight::volume}, {"particle", Weight::particle}}};
+
 /// [compare]: what is compared with the reference, and where.
 struct Compare {
   std::vector<Field> fields;
+  Weight weight = Weight::volume;
   std::array<double, 2> region{0, 1};  ///< compared interval of the first coordinate
   /// Compared distances from `centre` (all when empty), and the centre of radii and vphi.
   std::optional<std::array<double, 2>> radius;
@@ -107,6 +114,10 @@ struct Compare {
               "field '" + std::string(name_of(field_names, f)) +
                   "' does not exist for this initial condition" +
                   (f == Field::growth ? " (growth needs [series])" : ""));
+    k.choice(weight, weight_names,
+             {"weight",
+              "how elements weigh in L1 and L2: volume (m / rho, or the cell volume) or "
+              "particle (every particle or cell the same, the mean peers publish)"});
     k.set_default(region, std::array<double, 2>{0, s.box[0]});
     k.interval(region, {"region", "[low, high] interval of x that is compared",
                         range::in(0, s.box[0]), false, "<[0, box along x]>"});

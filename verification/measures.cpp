@@ -174,7 +174,9 @@ std::map<Field, Norms> error_norms(const Case& c, const Snapshot& s, const Refer
   std::vector<double> volume(inside.size());
   for (std::size_t k = 0; k < inside.size(); ++k) {
     const std::size_t i = inside[k];
-    volume[k] = grid ? cell_volume : s.masses[i] / s.densities[i];
+    volume[k] = c.compare.weight == Weight::particle ? 1.0
+                : grid                               ? cell_volume
+                                                     : s.masses[i] / s.densities[i];
   }
   std::vector<double> e(inside.size());
   for (Field f : c.compare.fields) {

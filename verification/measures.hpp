@@ -4,7 +4,7 @@
 //
 // Norms over the particles or cells i whose x lies in compare.region, with V_i = m_i / rho_i
 // for particles and the cell volume for grids (grids store m = rho V, so both are the volume
-// a element stands for) and e_i = f_i - f_ref(x_i, t):
+// a element stands for; V_i = 1 with compare.weight = "particle") and e_i = f_i - f_ref(x_i, t):
 //   L1 = sum V|e| / sum V,   L2 = sqrt(sum V e^2 / sum V),   Linf = max |e|.
 #include <array>
 #include <functional>

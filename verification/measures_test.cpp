@@ -48,6 +48,27 @@ TEST(Norms, SnapshotAgainstReferenceOverRegion) {
   EXPECT_DOUBLE_EQ(error_norms(c, s, ref).at(Field::rho).L1, (0.8 + 0.5) / 2);
 }
 
+TEST(Norms, ParticleWeightIsThePlainMeanOverTheElements) {
+  Case c;
+  c.compare.fields = {Field::rho};
+  c.compare.weight = Weight::particle;
+  Snapshot s;
+  // Errors 0.5, -0.5, 2 of volumes m / rho = 0.5, 4, 1/6: the plain mean, not the volume one.
+  s.coordinates = {{0.1, 0, 0}, {0.4, 0, 0}, {0.8, 0, 0}};
+  s.velocities.resize(3);
+  s.densities = {1.5, 0.5, 3.0};
+  s.masses = {0.75, 2.0, 0.5};
+  s.pressures = {1, 1, 1};
+  const Reference ref = [](const std::array<double, 3>&, double) { return ExactValue{1, 0, 1, 0}; };
+  const Norms n = error_norms(c, s, ref).at(Field::rho);
+  EXPECT_DOUBLE_EQ(n.L1, (0.5 + 0.5 + 2.0) / 3);
+  EXPECT_DOUBLE_EQ(n.L2, std::sqrt((0.25 + 0.25 + 4.0) / 3));
+  EXPECT_DOUBLE_EQ(n.Linf, 2.0);
+  c.compare.weight = Weight::volume;
+  EXPECT_DOUBLE_EQ(error_norms(c, s, ref).at(Field::rho).L1,
+                   (0.5 * 0.5 + 4 * 0.5 + (0.5 / 3.0) * 2.0) / (0.5 + 4 + 0.5 / 3.0));
+}
+
 TEST(Norms, JumpWidthAndRadiusLeaveElementsOutAndVphiIsAzimuthal) {
   Case c;
   c.compare.fields = {Field::rho, Field::vphi};

@@ -154,6 +154,7 @@ json results_json(const Case& c, const ResultsHeader& h, std::span<const RunReco
   j["box"] = std::vector<double>(c.scene.box.begin(), c.scene.box.begin() + c.scene.dimension);
   j["reference"] = c.reference;
   j["region"] = c.compare.region;
+  j["weight"] = name_of(weight_names, c.compare.weight);
   j["centre"] =
       std::vector<double>(c.compare.centre.begin(), c.compare.centre.begin() + c.scene.dimension);
   j["radius"] = c.compare.radius ? json(*c.compare.radius) : json(nullptr);
