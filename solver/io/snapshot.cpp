@@ -436,7 +436,8 @@ struct Bytes {
   void put(const T& value) {
     if constexpr (requires(T & v) { v.resize(0); }) {  // a vector: its length, then its elements
       put(value.size());
-      text.append(reinterpret_cast<const char*>(value.data()), value.size() * sizeof(value[0]));
+      if (!value.empty())  // (an empty vector's data() may be null)
+        text.append(reinterpret_cast<const char*>(value.data()), value.size() * sizeof(value[0]));
     } else {
       text.append(reinterpret_cast<const char*>(&value), sizeof value);
     }
@@ -456,6 +457,7 @@ struct Bytes {
 
  private:
   void take(void* to, std::size_t bytes) {
+    if (bytes == 0) return;
     if (bytes > text.size() - at) throw Error("snapshot transfer: truncated");
     std::memcpy(to, text.data() + at, bytes);
     at += bytes;
