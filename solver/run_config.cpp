@@ -8,6 +8,7 @@
 #include <string>
 
 #include "solver/error.hpp"
+#include "solver/ic/ic.hpp"
 #include "solver/kernels/by_name.hpp"
 #include "solver/methods.hpp"
 
@@ -26,8 +27,14 @@ void validate(const RunConfig& config) {
                 (scalar ? "a gas initial.type" : "an advection initial.type"));
 }
 
+Snapshot initial_particles(const RunConfig& config) {
+  if (config.scene.particles) return *config.scene.particles;
+  return ic::from_scene(config.scene, config.choice.resolution);
+}
+
 double estimated_elements(const RunConfig& config) {
   const Scene& scene = config.scene;
+  if (scene.particles) return static_cast<double>(scene.particles->size());
   double n = 1;
   for (int d = 0; d < scene.dimension; ++d) {
     const auto k = static_cast<std::size_t>(d);

@@ -25,6 +25,10 @@ struct RunConfig {
 /// build whose equations are the scene's. Error naming the key or the method.
 void validate(const RunConfig& config);
 
+/// The particles a particle method starts from: scene.particles when the scene has them (an
+/// IC file), else those ic::from_scene places at the point's resolution.
+Snapshot initial_particles(const RunConfig& config);
+
 /// Cells or particles of a run, estimated before it allocates anything: `resolution` along
 /// the first axis and the same spacing along the others (as double: n^D may overflow int).
 double estimated_elements(const RunConfig& config);

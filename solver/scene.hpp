@@ -4,6 +4,7 @@
 // methods) the arrangement.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <variant>
 #include <vector>
 #include "solver/equations.hpp"
@@ -11,6 +12,7 @@
 #include "solver/keys.hpp"
 #include "solver/names.hpp"
 #include "solver/setting.hpp"
+#include "solver/snapshot.hpp"
 #include "solver/sources/config.hpp"
 
 namespace hydro {
@@ -42,6 +44,9 @@ struct Scene : Setting {
   /// Times in [0, t_end], increasing, at which a run shows its state to RunConfig::observe;
   /// steps are cut to end on them, as on t_end.
   std::vector<double> output_times;
+  /// Particles read from an IC file (hydro run --ic, ic::particles_from_file): particle
+  /// methods start from them instead of placing their own. Empty otherwise.
+  std::shared_ptr<const Snapshot> particles;
 
   template <class K>
   void keys(K& k) {

@@ -1,6 +1,9 @@
 // `hydro run`: one simulation of a case file, its final snapshot written as HDF5.
 #include <iostream>
+#include <memory>
 
+#include "solver/families.hpp"
+#include "solver/ic/ic.hpp"
 #include "solver/io/snapshot.hpp"
 #include "verification/case_file.hpp"
 #include "verification/commands.hpp"
@@ -14,6 +17,7 @@ void add_run(CLI::App& app, int& status) {
     std::vector<std::string> sets;
     std::string out = ".";
     std::string method;
+    std::string ic;
   };
   auto opts = std::make_shared<Options>();
   CLI::App* cmd =
@@ -24,11 +28,14 @@ void add_run(CLI::App& app, int& status) {
   cmd->add_option("--out", opts->out, "folder of the snapshot (default: .)");
   cmd->add_option("--method", opts->method,
                   "run the first sweep point of this method (default: of the first method)");
+  cmd->add_option("--ic", opts->ic,
+                  "start from the particles of this IC file (SWIFT / GADGET HDF5 or the seed's "
+                  "ASCII format) instead of placing the case's own");
   cmd->callback([opts, &status] {
     using namespace verification;
     if (std::filesystem::exists(opts->out) && !std::filesystem::is_directory(opts->out))
       throw Error("--out '" + opts->out + "': not a folder");
-    const Case c = load_case(find_case(opts->file), opts->sets);
+    Case c = load_case(find_case(opts->file), opts->sets);
     if (c.type != CaseType::simulation)
       throw Error(c.file.string() + ": case type '" +
                   std::string(name_of(case_type_names, c.type)) +
@@ -36,6 +43,15 @@ void add_run(CLI::App& app, int& status) {
     SweepOverrides overrides;
     if (!opts->method.empty()) parse_axis_option(overrides.axes, "--method", opts->method);
     const SweepPoint point = expand(c, overrides).front();
+    if (!opts->ic.empty()) {
+      const std::string_view family = method_info(point.choice.method).family;
+      if (family != sph::Family::name && family != meshless::Family::name)
+        throw Error("--ic: method '" + point.choice.method +
+                    "' does not start from particles (an IC file holds particles: give "
+                    "--method sph, mfm or mfv)");
+      c.scene.particles =
+          std::make_shared<const Snapshot>(ic::particles_from_file(c.scene, opts->ic));
+    }
     Snapshot snap;
     const RunRecord r =
         run_point(c, point, run_method, make_reference(c), threads_per_run(1), true, &snap);

@@ -13,6 +13,7 @@
 #include "solver/error.hpp"
 #include "solver/ic/initial_state.hpp"
 #include "solver/ic/relax.hpp"
+#include "solver/io/snapshot.hpp"
 
 namespace hydro::ic {
 namespace {
@@ -451,6 +452,49 @@ Snapshot read_ascii_ic(const std::filesystem::path& path) {
     line = line.substr(0, line.find('#'));
     if (line.find_first_not_of(" \t\r") != std::string::npos)
       throw fail(line_no, "more particle rows than npart = " + std::to_string(npart));
+  }
+  return s;
+}
+
+namespace {
+
+/// Whether `path` starts with HDF5's signature (a file without a user block).
+bool is_hdf5(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[8] = {};
+  in.read(head, sizeof head);
+  return in.gcount() == 8 && std::string(head, 8) == "\x89HDF\r\n\x1a\n";
+}
+
+}  // namespace
+
+Snapshot particles_from_file(const Scene& scene, const std::filesystem::path& path) {
+  const std::string file = path.string();
+  if (!std::filesystem::is_regular_file(path)) throw Error(file + ": no such IC file");
+  const bool hdf5 = is_hdf5(path);
+  Snapshot s = hdf5 ? io::read_snapshot(path) : read_ascii_ic(path);
+  const std::string header = hdf5 ? ": attribute 'Header/" : ": ";
+  if (s.dimension != scene.dimension)
+    throw Error(file + header + (hdf5 ? "Dimension': " : "ndim ") + std::to_string(s.dimension) +
+                ", the case's dimension is " + std::to_string(scene.dimension));
+  for (int d = 0; d < scene.dimension; ++d) {
+    const auto k = static_cast<std::size_t>(d);
+    if (hdf5 && std::abs(s.box[k] - scene.box[k]) > 1e-12 * scene.box[k])
+      throw Error(file + header + "BoxSize': " + std::to_string(s.box[k]) + " along axis " +
+                  std::to_string(d) + ", the case's box is " + std::to_string(scene.box[k]));
+    s.box[k] = scene.box[k];
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (!(s.coordinates[i][k] >= 0 && s.coordinates[i][k] < scene.box[k]))
+        throw Error(file + ": particle " + std::to_string(i) + " lies outside the case's box");
+  }
+  if (s.pressures.empty()) {
+    if (s.densities.empty() || s.internal_energies.empty())
+      throw Error(file +
+                  ": dataset 'PartType0/Pressures': missing (an IC needs Pressures, or "
+                  "Densities with InternalEnergies)");
+    s.pressures.resize(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i)
+      s.pressures[i] = (scene.gamma - 1) * s.densities[i] * s.internal_energies[i];
   }
   return s;
 }

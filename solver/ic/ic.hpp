@@ -78,4 +78,11 @@ Snapshot from_scene(const Scene& scene, int resolution);
 /// the file and line for a missing header, a bad row, or a truncated file.
 Snapshot read_ascii_ic(const std::filesystem::path& path);
 
+/// The particles of the IC file `path` for `scene` (hydro run --ic): a SWIFT / GADGET HDF5 file
+/// (told by HDF5's signature; io::read_snapshot) or the seed's ASCII particle IC. Its
+/// dimension and (HDF5) box must be the scene's and its particles inside the box; the
+/// pressures are the file's, else (gamma - 1) rho u from its densities and internal energies.
+/// Error naming the file and the dataset or attribute otherwise.
+Snapshot particles_from_file(const Scene& scene, const std::filesystem::path& path);
+
 }  // namespace hydro::ic

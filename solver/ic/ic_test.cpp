@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -560,6 +561,56 @@ TEST(AsciiIc, TruncatedOrBadFileIsAnErrorNamingFileAndLine) {
   const auto extra = write_text("extra.dat", "ndim = 1\nnpart = 1\n0.1 1 0 1\n0.2 1 0 1\n");
   EXPECT_NE(error_of(extra).find(extra.string() + ":4:"), std::string::npos);
   EXPECT_NE(error_of("/nonexistent/ic.dat").find("/nonexistent/ic.dat"), std::string::npos);
+}
+
+// An IC written by an independent writer (h5py, SWIFT's singular dataset names, no
+// pressures) and the same particles in the seed's ASCII format give the same particles, the
+// HDF5 one with p = (gamma - 1) rho u.
+TEST(ParticlesFromFile, SwiftHdf5ByH5pyAndSeedAsciiGiveTheSameParticles) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / "hydro_ic_file_test";
+  std::filesystem::create_directories(dir);
+  const auto hdf5 = dir / "ic.hdf5", ascii = dir / "ic.txt", script = dir / "write.py";
+  std::ofstream(script) << R"(import sys, h5py, numpy as np
+with h5py.File(sys.argv[1], "w") as f:
+    h = f.create_group("Header")
+    h.attrs["BoxSize"] = 1.0
+    h.attrs["Dimension"] = 1
+    h.attrs["NumPart_Total"] = np.array([4, 0, 0, 0, 0, 0], dtype=np.uint32)
+    h.attrs["Flag_Entropy_ICs"] = 0
+    p = f.create_group("PartType0")
+    x = np.zeros((4, 3)); x[:, 0] = [0.125, 0.375, 0.625, 0.875]
+    v = np.zeros((4, 3)); v[:, 0] = [0.5, -0.25, 0.0, 1.0]
+    p["Coordinates"] = x
+    p["Velocities"] = v
+    p["Masses"] = np.full(4, 0.25)
+    p["Density"] = np.array([1.0, 2.0, 1.0, 0.5])
+    p["InternalEnergy"] = np.array([1.5, 3.0, 0.75, 6.0])
+    p["ParticleIDs"] = np.arange(10, 14, dtype=np.int64)
+)";
+  const std::string command = "/usr/bin/python3 " + script.string() + " " + hdf5.string();
+  ASSERT_EQ(std::system(command.c_str()), 0) << command << " (python3-h5py: ci/bootstrap)";
+  Scene scene;
+  scene.dimension = 1;
+  scene.gamma = 5.0 / 3.0;
+  scene.box = {1, 1, 1};
+  const Snapshot h = particles_from_file(scene, hdf5);
+  ASSERT_EQ(h.size(), 4u);
+  const double p[4] = {1.0, 4.0, 0.5, 2.0};  // (5/3 - 1) rho u
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(h.pressures[i], p[i], 1e-15 * p[i]) << i;
+  EXPECT_EQ(h.ids, (std::vector<long long>{10, 11, 12, 13}));
+  std::ofstream(ascii) << "ndim = 1\nnpart = 4\n0.125 0.25 0.5 1\n0.375 0.25 -0.25 4\n"
+                          "0.625 0.25 0 0.5\n0.875 0.25 1 2\n";
+  const Snapshot a = particles_from_file(scene, ascii);
+  EXPECT_EQ(a.coordinates, h.coordinates);
+  EXPECT_EQ(a.velocities, h.velocities);
+  EXPECT_EQ(a.masses, h.masses);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(a.pressures[i], h.pressures[i], 1e-15 * p[i]);
+  // The scene decides: another dimension or box is an Error naming the file.
+  scene.box = {0.5, 1, 1};
+  EXPECT_THROW(particles_from_file(scene, hdf5), Error);
+  scene.box = {1, 1, 1};
+  scene.dimension = 2;
+  EXPECT_THROW(particles_from_file(scene, ascii), Error);
 }
 
 }  // namespace

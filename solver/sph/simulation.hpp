@@ -14,7 +14,7 @@
 #include "solver/error.hpp"
 #include "solver/family.hpp"
 #include "solver/first_error.hpp"
-#include "solver/ic/ic.hpp"
+#include "solver/run_config.hpp"
 #include "solver/kernels/kernels.hpp"
 #include "solver/loop.hpp"
 #include "solver/particles/driver.hpp"
@@ -34,7 +34,7 @@ class Simulation {
   using P = particles::Particles<Dim, Fields<Dim>>;
 
   explicit Simulation(const RunConfig& config)
-      : Simulation(config, ic::from_scene(config.scene, config.choice.resolution)) {}
+      : Simulation(config, initial_particles(config)) {}
 
   /// A run of `config` from the particles of `ic` (positions, velocities, masses, and the
   /// state's pressures) instead of the scene's initial condition.
