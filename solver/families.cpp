@@ -9,24 +9,42 @@
 
 namespace hydro {
 
-std::span<const MethodInfo> methods() {
-  static const std::vector<MethodInfo> all = [] {
-    std::vector<MethodInfo> out;
+namespace {
+
+/// The built-in methods, then the added ones, and their names.
+struct MethodList {
+  std::vector<MethodInfo> all;
+  std::vector<std::string_view> names;
+};
+
+MethodList& method_list() {
+  static MethodList list = [] {
+    MethodList l;
     for_each_family([&]<class F>() {
-      for (const MethodInfo& m : F::methods) out.push_back(m);
+      for (const MethodInfo& m : F::methods) l.all.push_back(m);
     });
-    return out;
+    for (const MethodInfo& m : l.all) l.names.push_back(m.name);
+    return l;
   }();
-  return all;
+  return list;
+}
+
+}  // namespace
+
+std::span<const MethodInfo> methods() {
+  return method_list().all;
 }
 
 std::span<const std::string_view> method_names() {
-  static const std::vector<std::string_view> names = [] {
-    std::vector<std::string_view> out;
-    for (const MethodInfo& m : methods()) out.push_back(m.name);
-    return out;
-  }();
-  return names;
+  return method_list().names;
+}
+
+void add_method(const MethodInfo& info) {
+  MethodList& l = method_list();
+  for (std::string_view n : l.names)
+    if (n == info.name) throw Error("method '" + std::string(info.name) + "' exists already");
+  l.all.push_back(info);
+  l.names.push_back(info.name);
 }
 
 const MethodInfo& method_info(std::string_view name) {
@@ -38,8 +56,10 @@ const MethodInfo& method_info(std::string_view name) {
 RunResult run_method(const RunConfig& config) {
   const std::string_view family = method_info(config.choice.method).family;
   RunResult result;
+  bool ran = false;
   for_each_family([&]<class F>() {
     if (F::name != family) return;
+    ran = true;
     check_memory(config, F::bytes_per_element);
     if (config.threads > 1 && estimated_elements(config) < F::min_elements_for_threads) {
       RunConfig single = config;  // too small for threads to pay
@@ -49,6 +69,9 @@ RunResult run_method(const RunConfig& config) {
       result = F::run(config);
     }
   });
+  if (!ran)
+    throw Error("method '" + config.choice.method + "' is not run by this library (family " +
+                std::string(family) + ")");
   return result;
 }
 

@@ -25,8 +25,13 @@ struct MethodInfo {
   Equations equations = Equations::euler;
 };
 
-/// Every method of every family, in the families' order.
+/// Every method of every family, in the families' order, then those added by add_method.
 std::span<const MethodInfo> methods();
+
+/// Adds a method no family of this build runs (verify's external:NAME, an outside code run
+/// by the harness): the loader, the sweep and the reports then know it; run_method refuses
+/// it. Call before the sweep is expanded (the spans above are invalidated).
+void add_method(const MethodInfo& info);
 
 /// The method named `name`; Error "unknown method 'NAME' (known: ...)" otherwise.
 const MethodInfo& method_info(std::string_view name);

@@ -18,6 +18,7 @@ struct RunResult {
   std::string reason;  ///< for unstable/failed: what, where (particle/cell, position), when
   long steps = 0;
   long long element_steps = 0;  ///< particle-steps or cell-steps
+  double child_cpu_s = 0;       ///< CPU seconds of the processes the run started (an outside code)
   Snapshot final;
   /// The scheme as run, for results.json: a name and its parameters (empty when a method
   /// does not fill them).

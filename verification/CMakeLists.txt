@@ -62,6 +62,12 @@ add_test(NAME verify_disturbed
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_interruptions.py
                  $<TARGET_FILE:verify>)
 set_tests_properties(verify_disturbed PROPERTIES LABELS unit)
+# Outside codes as methods: codes/hydro.toml's runs equal the built-in sph runs to the last
+# bit; failing codes and bad descriptions end as documented.
+add_test(NAME external_codes
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_external.py
+                 $<TARGET_FILE:verify>)
+set_tests_properties(external_codes PROPERTIES LABELS unit)
 
 # The docs copy the case table, the names and the key table from the programs: current?
 add_test(NAME docs_current

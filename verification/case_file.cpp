@@ -9,6 +9,7 @@
 
 #include "solver/families.hpp"
 #include "verification/case_reader.hpp"
+#include "verification/external.hpp"
 #include "verification/key_table.hpp"
 #include "verification/toml_limits.hpp"
 
@@ -64,6 +65,30 @@ void apply_set(Value& root, const std::string& set) {
   }
 }
 
+/// Registers the outside codes (external:NAME) that sweep.method and quick.method name, so
+/// that the sweep's keys know them as methods.
+void use_external_codes(const Value& root, const std::filesystem::path& path) {
+  if (!root.is_table()) return;
+  for (const char* name : {"sweep", "quick"}) {
+    const auto table = root.as_table().find(name);
+    if (table == root.as_table().end() || !table->second.is_table()) continue;
+    const auto method = table->second.as_table().find("method");
+    if (method == table->second.as_table().end()) continue;
+    auto use = [&](const Value& v) {
+      if (!v.is_string() || !is_external(v.as_string().str)) return;
+      try {
+        use_external_code(v.as_string().str, path);
+      } catch (const Error& e) {
+        throw Error(where(v, path.string()) + ": key '" + name + ".method': " + e.what());
+      }
+    };
+    if (method->second.is_array())
+      for (const Value& v : method->second.as_array()) use(v);
+    else
+      use(method->second);
+  }
+}
+
 /// A case name is a folder name under --out: [A-Za-z0-9._-]+, not "." or "..".
 bool is_case_name(const std::string& name) {
   const auto allowed = [](char ch) {
@@ -71,13 +96,6 @@ bool is_case_name(const std::string& name) {
   };
   return !name.empty() && name != "." && name != ".." &&
          std::all_of(name.begin(), name.end(), allowed);
-}
-
-/// The first line of a toml11 message, without its "[error]" prefix.
-std::string first_line(std::string s) {
-  s = s.substr(0, s.find('\n'));
-  if (s.starts_with("[error] ")) s = s.substr(8);
-  return s;
 }
 
 /// The reference's centre, if it has one (the default of compare.centre).
@@ -183,33 +201,9 @@ std::vector<std::string_view> ConvergedGridSpec::grid_euler_methods() {
 
 Case load_case(const std::filesystem::path& path, const std::vector<std::string>& sets) {
   const std::string file = path.string();
-  if (!std::filesystem::is_regular_file(path)) throw Error(file + ": no such case file");
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) throw Error(file + ": cannot read: " + ec.message());
-  if (size > max_case_file_bytes)
-    throw Error(file + ": larger than " + std::to_string(max_case_file_bytes) + " bytes");
-  std::ifstream in(path, std::ios::binary);
-  std::string text(static_cast<std::size_t>(size), '\0');  // sized by the file, not the limit
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (in.bad()) throw Error(file + ": cannot read");
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (const auto line = not_utf8(text))
-    throw Error(file + ":" + std::to_string(*line) + ": not UTF-8 text (or a NUL byte)");
-  if (const auto deep = too_deep(text))
-    throw Error(file + ":" + std::to_string(deep->line) + ": key '" + deep->key +
-                "': " + too_deep_message());
-  Value root;
-  try {
-    std::istringstream is(text);
-    root = toml::parse(is, file);
-  } catch (const toml::syntax_error& e) {
-    throw Error(file + ":" + std::to_string(e.location().line()) +
-                ": malformed TOML: " + first_line(e.what()));
-  } catch (const std::exception& e) {
-    throw Error(file + ": cannot read: " + first_line(e.what()));
-  }
+  Value root = read_toml_file(path, "case file");
   for (const auto& s : sets) apply_set(root, s);
+  use_external_codes(root, path);
 
   ReadContext ctx;
   ctx.file = file;

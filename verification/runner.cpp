@@ -93,7 +93,7 @@ RunRecord run_point(const Case& c, const SweepPoint& point, const Scheme& scheme
     result.status = Status::failed;
     result.reason = e.what();
   }
-  rec.cpu_s = cpu_seconds(process_cpu) - cpu0;
+  rec.cpu_s = cpu_seconds(process_cpu) - cpu0 + result.child_cpu_s;
   rec.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rec.peak_rss_mb = peak_rss_mb();
   rec.status = result.status;

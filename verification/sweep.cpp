@@ -9,6 +9,7 @@
 #include "solver/kernels/by_name.hpp"
 #include "solver/reconstruction/limiters.hpp"
 #include "solver/riemann/riemann.hpp"
+#include "verification/external.hpp"
 #include "verification/fnv1a.hpp"
 
 namespace hydro::verification {
@@ -86,7 +87,10 @@ void parse_axis_option(SweepAxes& axes, const std::string& option, const std::st
   if (list.empty()) throw Error(option + ": empty list");
   if (option == "--methods" || option == "--method") {
     if (list == "all") throw Error(option + ": give the methods by name");
-    axes.method = choices(option, list, method_names(), "method");
+    // Outside codes are looked up beside the case file: expand() loads them.
+    axes.method = split(option, list);
+    for (const auto& m : axes.method)
+      if (!is_external(m)) choices(option, m, method_names(), "method");
   } else if (option == "--kernels") {
     axes.kernel = choices(option, list, kernels::names(), "kernel");
   } else if (option == "--riemann") {
@@ -105,6 +109,8 @@ void parse_axis_option(SweepAxes& axes, const std::string& option, const std::st
 }
 
 std::vector<SweepPoint> expand(const Case& c, const SweepOverrides& overrides) {
+  for (const std::string& m : overrides.axes.method)
+    if (is_external(m)) use_external_code(m, c.file);
   SweepAxes general = c.sweep;
   if (overrides.quick) apply(general, c.quick);
   apply(general, overrides.axes);
@@ -171,6 +177,7 @@ std::string run_id(const Case& c, const MethodChoice& ch) {
   text += "limits=" + number(c.limits.wall_seconds) + "," + std::to_string(c.limits.max_steps) +
           "," + number(c.limits.min_dt_fraction) + "\n";
   text += "choice=" + label(ch) + "\n";
+  if (is_external(ch.method)) text += "code=" + external_code(ch.method).text + "\n";
   Fnv1a h;
   h.add(text);
   return h.hex();

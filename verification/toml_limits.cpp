@@ -1,5 +1,10 @@
 #include "verification/toml_limits.hpp"
 
+#include <fstream>
+#include <sstream>
+
+#include "solver/error.hpp"
+
 namespace hydro::verification {
 
 namespace {
@@ -8,6 +13,13 @@ std::string trimmed(const std::string& s) {
   const auto first = s.find_first_not_of(" \t");
   if (first == std::string::npos) return "";
   return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+/// The first line of a toml11 message, without its "[error]" prefix.
+std::string first_line(std::string s) {
+  s = s.substr(0, s.find('\n'));
+  if (s.starts_with("[error] ")) s = s.substr(8);
+  return s;
 }
 
 }  // namespace
@@ -83,6 +95,39 @@ std::optional<int> not_utf8(const std::string& text) {
     i += n;
   }
   return std::nullopt;
+}
+
+toml::value read_toml_file(const std::filesystem::path& path, const std::string& what,
+                           std::string* text_out) {
+  const std::string file = path.string();
+  if (!std::filesystem::is_regular_file(path)) throw Error(file + ": no such " + what);
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw Error(file + ": cannot read: " + ec.message());
+  if (size > max_case_file_bytes)
+    throw Error(file + ": larger than " + std::to_string(max_case_file_bytes) + " bytes");
+  std::ifstream in(path, std::ios::binary);
+  std::string text(static_cast<std::size_t>(size), '\0');  // sized by the file, not the limit
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw Error(file + ": cannot read");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (const auto line = not_utf8(text))
+    throw Error(file + ":" + std::to_string(*line) + ": not UTF-8 text (or a NUL byte)");
+  if (const auto deep = too_deep(text))
+    throw Error(file + ":" + std::to_string(deep->line) + ": key '" + deep->key +
+                "': " + too_deep_message());
+  toml::value root;
+  try {
+    std::istringstream is(text);
+    root = toml::parse(is, file);
+  } catch (const toml::syntax_error& e) {
+    throw Error(file + ":" + std::to_string(e.location().line()) +
+                ": malformed TOML: " + first_line(e.what()));
+  } catch (const std::exception& e) {
+    throw Error(file + ": cannot read: " + first_line(e.what()));
+  }
+  if (text_out) *text_out = std::move(text);
+  return root;
 }
 
 }  // namespace hydro::verification

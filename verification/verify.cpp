@@ -12,6 +12,7 @@
 #include "solver/io/snapshot.hpp"
 #include "verification/checks.hpp"
 #include "verification/converged.hpp"
+#include "verification/external.hpp"
 #include "verification/folder_lock.hpp"
 
 namespace hydro::verification {
@@ -265,7 +266,12 @@ VerifyOutcome verify_case(const Case& input, const VerifyOptions& options, std::
     io::write_atomic(folder / "results.json", checks_json(c, header, checks).dump(1) + "\n");
     log << checks.table;
   } else {
-    verify_sweep(c, options, folder, header, scheme, outcome, log);
+    // Outside codes (external:NAME) run in their own folders; the rest by `scheme`.
+    const Scheme with_external = [&](const RunConfig& config) {
+      if (!is_external(config.choice.method)) return scheme(config);
+      return run_external(c, config, folder / "external" / run_id(c, config.choice));
+    };
+    verify_sweep(c, options, folder, header, with_external, outcome, log);
   }
   for (const auto& v : outcome.verdicts) {
     log << (v.pass ? "PASS " : "FAIL ") << v.what;
