@@ -57,8 +57,8 @@ std::string quoted(const std::string& s) {
 
 const std::vector<std::string_view>& placeholder_names() {
   static const std::vector<std::string_view> names{
-      "ic",  "dir",     "case",    "hydro",   "t_end",      "gamma",     "cfl", "kernel",
-      "eta", "riemann", "limiter", "threads", "resolution", "dimension", "box"};
+      "ic",     "dir", "case",    "hydro",   "code_dir", "t_end",     "gamma", "cfl",
+      "kernel", "eta", "riemann", "limiter", "threads",  "dimension", "box",   "resolution"};
   return names;
 }
 
@@ -317,21 +317,23 @@ RunResult run_external(const Case& c, const RunConfig& config,
   const auto case_path = std::filesystem::absolute(folder / "case.toml");
   io::write_atomic(case_path, case_text(c, ch));
   const auto& box = config.scene.box;
-  std::map<std::string, std::string> values{{"ic", ic_path.string()},
-                                            {"dir", std::filesystem::absolute(folder).string()},
-                                            {"case", case_path.string()},
-                                            {"hydro", hydro_program().string()},
-                                            {"t_end", exact(config.scene.t_end)},
-                                            {"gamma", exact(config.scene.gamma)},
-                                            {"cfl", exact(ch.cfl)},
-                                            {"kernel", ch.kernel},
-                                            {"eta", exact(ch.eta)},
-                                            {"riemann", ch.riemann},
-                                            {"limiter", ch.limiter},
-                                            {"threads", std::to_string(config.threads)},
-                                            {"resolution", std::to_string(ch.resolution)},
-                                            {"dimension", std::to_string(config.scene.dimension)},
-                                            {"box", exact(box[0])}};
+  std::map<std::string, std::string> values{
+      {"ic", ic_path.string()},
+      {"dir", std::filesystem::absolute(folder).string()},
+      {"case", case_path.string()},
+      {"hydro", hydro_program().string()},
+      {"code_dir", std::filesystem::absolute(code.file).parent_path().string()},
+      {"t_end", exact(config.scene.t_end)},
+      {"gamma", exact(config.scene.gamma)},
+      {"cfl", exact(ch.cfl)},
+      {"kernel", ch.kernel},
+      {"eta", exact(ch.eta)},
+      {"riemann", ch.riemann},
+      {"limiter", ch.limiter},
+      {"threads", std::to_string(config.threads)},
+      {"resolution", std::to_string(ch.resolution)},
+      {"dimension", std::to_string(config.scene.dimension)},
+      {"box", exact(box[0])}};
   const std::string file = code.file.string();
   if (code.parameter_file)
     io::write_atomic(folder / code.parameter_file->name,

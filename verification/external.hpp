@@ -49,8 +49,8 @@ struct ExternalCode {
     k.text(description, {"description", "one line: what the code is and runs"});
     k.text(command, {"command",
                      "the shell command (sh -c) that runs the code in the run folder; "
-                     "placeholders {ic} {dir} {case} {hydro} {t_end} {gamma} {cfl} {kernel} "
-                     "{eta} {riemann} {limiter} {threads} {resolution} {dimension} {box}",
+                     "placeholders {ic} {dir} {case} {hydro} {code_dir} {t_end} {gamma} {cfl} "
+                     "{kernel} {eta} {riemann} {limiter} {threads} {resolution} {dimension} {box}",
                      {},
                      true});
     k.text(snapshot, {"snapshot",
