@@ -4,6 +4,8 @@
 #include <gsl/gsl_errno.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
 #include <iostream>
 #include <optional>
 
@@ -11,6 +13,7 @@
 #include "verification/case_file.hpp"
 #include "verification/key_table.hpp"
 #include "verification/program.hpp"
+#include "verification/score.hpp"
 #include "verification/verify.hpp"
 
 namespace {
@@ -123,6 +126,58 @@ struct Command {
 
 }  // namespace
 
+/// `verify score --case NAME [--resolutions n1,n2] [--label L] [--out DIR] SNAPSHOT...`.
+struct ScoreCommand {
+  std::string case_name, label = "snapshots", out = "verify-results";
+  std::optional<std::string> resolutions;
+  std::vector<std::string> sets, snapshots;
+  bool no_report = false;
+  int jobs = 0;
+
+  CLI::App* add(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand(
+        "score", "score snapshots you have (any code, SWIFT/GADGET HDF5) against a case");
+    cmd->add_option("--case", case_name, "case name (in cases/) or path of a case file")
+        ->required();
+    cmd->add_option("snapshots", snapshots, "the snapshots, HDF5")->required();
+    cmd->add_option("--resolutions", resolutions,
+                    "n1,n2: each snapshot's resolution (default: from its particle count)");
+    cmd->add_option("--label", label, "the method name of the scored runs (default snapshots)");
+    cmd->add_option("--out", out, "output folder (default: verify-results)");
+    cmd->add_option("--set", sets, "override a case key: dotted.key=value (repeatable)");
+    cmd->add_flag("--no-report", no_report, "do not run reports/make_report.py");
+    cmd->add_option("--jobs", jobs, "snapshots scored at once (default: hardware cores)")
+        ->check(CLI::Range(1, 4096));
+    return cmd;
+  }
+
+  int run(int argc, char** argv) {
+    if (out.empty()) throw hydro::Error("--out: empty folder name");
+    const Case c = load_case(find_case(case_name, argv[0]), sets);
+    if (c.type != CaseType::simulation)
+      throw hydro::Error(c.file.string() + ": case type '" +
+                         std::string(hydro::name_of(case_type_names, c.type)) +
+                         "' has no runs to score");
+    SweepAxes axes;
+    if (resolutions) parse_axis_option(axes, "--resolutions", *resolutions);
+    if (!std::all_of(label.begin(), label.end(),
+                     [](char ch) {
+                       return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' ||
+                              ch == '_';
+                     }) ||
+        label.empty())
+      throw hydro::Error("--label '" + label + "': letters, digits, '-' and '_'");
+    VerifyOptions options;
+    options.out = out;
+    options.report = !no_report;
+    options.jobs = jobs;
+    options.live = isatty(STDERR_FILENO) != 0;
+    for (int i = 0; i < argc; ++i) options.command += (i ? " " : "") + std::string(argv[i]);
+    std::vector<std::filesystem::path> files(snapshots.begin(), snapshots.end());
+    return score_snapshots(c, files, axes.resolution, label, options, std::cerr).status;
+  }
+};
+
 int main(int argc, char** argv) {
   hydro::program::wait_passively(argv);
   // GSL's default handler aborts and is not thread-safe to toggle: off once, for the whole
@@ -133,7 +188,12 @@ int main(int argc, char** argv) {
                "verify"};
   Command command;
   command.add_options(app);
+  ScoreCommand score;
+  CLI::App* score_app = score.add(app);
   int status = 0;
-  app.callback([&] { status = command.run(argc, argv); });
+  score_app->callback([&] { status = score.run(argc, argv); });
+  app.callback([&] {
+    if (!score_app->parsed()) status = command.run(argc, argv);
+  });
   return hydro::program::run(app, argc, argv, status);
 }

@@ -9,7 +9,10 @@
   other runs are kept;
 - a rerun reuses the finished external runs; editing the description reruns them;
 - a description with an unknown placeholder or key is an error naming the file and key
-  (exit 2) before anything runs.
+  (exit 2) before anything runs;
+- `verify score` on the final snapshots of a sweep reproduces its errors and fitted orders to
+  the last bit (the resolution inferred from the particle count), and refuses a snapshot whose
+  count is no resolution of the case or two at one resolution (exit 2).
 
   check_external.py VERIFY
 """
@@ -68,6 +71,35 @@ def round_trip(binary, tmp, case, extra):
 def write(path, text):
     with open(path, "w") as f:
         f.write(text)
+
+
+def score(binary, tmp, swept):
+    """verify score of the sph snapshots of the sweep in `swept` (sod, --quick)."""
+    with open(os.path.join(swept, "sod", "results.json")) as f:
+        summary = json.load(f)
+    sph = [r for r in summary["runs"] if r["method"] == "sph"]
+    files = [os.path.join(swept, "sod", r["snapshot"]) for r in sph]
+    out = os.path.join(tmp, "scored")
+    p = verify(binary, "score", "--case", "sod", "--label", "mine", "--out", out, *files)
+    check(p.returncode == 0, f"verify score exits 0 ({p.returncode}: {p.stderr.strip()[-200:]})")
+    with open(os.path.join(out, "sod", "results.json")) as f:
+        scored = json.load(f)
+    by_n = {r["resolution"]: r for r in scored["runs"]}
+    check(sorted(by_n) == sorted(r["resolution"] for r in sph),
+          f"scored at the swept resolutions ({sorted(by_n)})")
+    for r in sph:
+        s = by_n.get(r["resolution"], {})
+        check(s.get("method") == "mine" and s.get("errors") == r["errors"],
+              f"score n={r['resolution']}: the sweep's errors to the last bit")
+    order = {(f["field"], f["norm"]): f["order"] for f in summary["fits"] if f["method"] == "sph"}
+    again = {(f["field"], f["norm"]): f["order"] for f in scored["fits"]}
+    check(again == order and len(order) == 9, "score: the same fitted orders")
+    p = verify(binary, "score", "--case", "sod", "--out", out, files[0], files[0])
+    check(p.returncode == 2 and "a second snapshot at resolution" in p.stderr,
+          f"two snapshots at one resolution: exit 2 ({p.stderr.strip()})")
+    p = verify(binary, "score", "--case", "sod-2d-particles", "--out", out, files[0])
+    check(p.returncode == 2 and "is no resolution of case 'sod-2d-particles'" in p.stderr,
+          f"a snapshot of another case: exit 2 ({p.stderr.strip()})")
 
 
 def main():
@@ -141,6 +173,7 @@ def main():
                    "--out", os.path.join(tmp, "bad"))
         check(p.returncode == 2 and "no code description (looked for" in p.stderr,
               f"an unknown code: exit 2 saying where it looked ({p.stderr.strip()})")
+        score(binary, tmp, out)
     print(f"{len(failures)} failures")
     return 1 if failures else 0
 

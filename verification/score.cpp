@@ -1,0 +1,68 @@
+#include "verification/score.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "solver/error.hpp"
+#include "solver/families.hpp"
+#include "solver/ic/ic.hpp"
+#include "solver/io/snapshot.hpp"
+#include "solver/methods.hpp"
+
+namespace hydro::verification {
+
+int resolution_of(const Case& c, std::size_t particles, const std::string& file) {
+  const auto count = [&](int n) { return ic::from_scene(c.scene, n).size(); };
+  const int n0 = 64;
+  const double guess =
+      n0 * std::pow(static_cast<double>(particles) / static_cast<double>(count(n0)),
+                    1.0 / c.scene.dimension);
+  if (guess >= 2 && guess < 1e7)
+    for (int d = 0; d <= 3; ++d)
+      for (const int n :
+           {static_cast<int>(std::lround(guess)) + d, static_cast<int>(std::lround(guess)) - d})
+        if (n >= 2 && count(n) == particles) return n;
+  throw Error(file + ": " + std::to_string(particles) + " particles is no resolution of case '" +
+              c.name + "' (give --resolutions)");
+}
+
+VerifyOutcome score_snapshots(const Case& c, const std::vector<std::filesystem::path>& snapshots,
+                              std::vector<int> resolutions, const std::string& label,
+                              VerifyOptions options, std::ostream& log) {
+  if (snapshots.empty()) throw Error("verify score: give the snapshots to score");
+  if (!resolutions.empty() && resolutions.size() != snapshots.size())
+    throw Error("--resolutions: " + std::to_string(resolutions.size()) + " for " +
+                std::to_string(snapshots.size()) + " snapshots");
+  if (resolutions.empty())
+    for (const auto& path : snapshots)
+      resolutions.push_back(resolution_of(c, io::read_snapshot(path).size(), path.string()));
+  std::map<int, std::filesystem::path> at;
+  for (std::size_t i = 0; i < snapshots.size(); ++i) {
+    const std::string file = snapshots[i].string();
+    if (!at.emplace(resolutions[i], snapshots[i]).second)
+      throw Error(file + ": a second snapshot at resolution " + std::to_string(resolutions[i]) +
+                  " (after " + at[resolutions[i]].string() + ")");
+  }
+  bool known = false;
+  for (std::string_view m : method_names()) known = known || m == label;
+  if (!known) add_method({label, "score", "snapshots scored as they are (verify score)", {}});
+  options.overrides.axes.method = {label};
+  options.overrides.axes.resolution = resolutions;
+  options.overrides.axes.cfl = {c.sweep.cfl.front()};  // one point per snapshot
+  options.fresh = true;                                // the files may have changed since
+  options.snapshots = false;                           // they are the user's, where they are
+  const Scheme read = [&](const RunConfig& config) {
+    if (config.choice.method != label) return run_method(config);  // a converged reference
+    RunResult r;
+    r.final = io::read_snapshot(at.at(config.choice.resolution), io::Needs::state);
+    if (r.final.dimension != c.scene.dimension)
+      throw Error(at.at(config.choice.resolution).string() + ": dimension " +
+                  std::to_string(r.final.dimension) + ", the case's is " +
+                  std::to_string(c.scene.dimension));
+    r.formulation = "scored snapshot";
+    return r;
+  };
+  return verify_case(c, options, log, read);
+}
+
+}  // namespace hydro::verification
