@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -73,6 +74,38 @@ void write_attribute(hid_t group, const char* name, hid_t type, const void* data
   check(H5Awrite(attr.get(), type, data), path, std::string("attribute ") + name);
 }
 
+/// A fixed-length string attribute (what h5py reads back as bytes, as SWIFT writes them).
+void write_text_attribute(hid_t group, const char* name, const std::string& text,
+                          const std::filesystem::path& path) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.get(), std::max<std::size_t>(text.size(), 1));
+  write_attribute(group, name, type.get(), text.c_str(), 1, path);
+}
+
+/// The groups SWIFT's snapshots carry besides Header and PartType0, with what yt's SWIFT
+/// frontend reads from them: code units of 1 cgs unit each, no periodic wrap, no cosmology.
+void write_swift_metadata(hid_t file, const std::filesystem::path& path) {
+  auto group = [&](const char* name) {
+    return Handle(H5Gcreate2(file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  };
+  const double one = 1;
+  const int zero = 0;
+  {
+    const Handle units = group("Units");
+    for (const char* u :
+         {"Unit length in cgs (U_L)", "Unit mass in cgs (U_M)", "Unit time in cgs (U_t)",
+          "Unit current in cgs (U_I)", "Unit temperature in cgs (U_T)"})
+      write_attribute(units.get(), u, H5T_NATIVE_DOUBLE, &one, 1, path);
+  }
+  write_attribute(group("RuntimePars").get(), "PeriodicBoundariesOn", H5T_NATIVE_INT, &zero, 1,
+                  path);
+  write_attribute(group("Policy").get(), "cosmological integration", H5T_NATIVE_INT, &zero, 1,
+                  path);
+  write_attribute(group("Cosmology").get(), "Cosmological run", H5T_NATIVE_INT, &zero, 1, path);
+  write_text_attribute(group("Code").get(), "Code", "hydro-verify", path);
+  for (const char* empty : {"Parameters", "HydroScheme", "SubgridScheme"}) group(empty);
+}
+
 /// Writes `rows` x `columns` values of `type` as dataset `name` of `group`.
 void write_dataset(hid_t group, const char* name, hid_t type, const void* data, hsize_t rows,
                    hsize_t columns, const std::filesystem::path& path) {
@@ -115,7 +148,10 @@ void write_contents(const Snapshot& s, hid_t file, const std::filesystem::path& 
     write_attribute(h, "MassTable", H5T_NATIVE_DOUBLE, mass_table, 6, path);
     write_attribute(h, "NumFilesPerSnapshot", H5T_NATIVE_INT, &one, 1, path);
     write_attribute(h, "Flag_Entropy_ICs", H5T_NATIVE_INT, &zero, 1, path);
+    // The layout's name, which yt reads to choose its SWIFT frontend (group Code names us).
+    write_text_attribute(h, "Code", "SWIFT", path);
   }
+  write_swift_metadata(file, path);
   {
     Handle part(H5Gcreate2(file, "PartType0", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     const hid_t g = part.get();
@@ -130,6 +166,13 @@ void write_contents(const Snapshot& s, hid_t file, const std::filesystem::path& 
     write_field(g, "Pressures", H5T_NATIVE_DOUBLE, s.pressures, n, 1, path);
     write_field(g, "SmoothingLengths", H5T_NATIVE_DOUBLE, s.smoothing_lengths, n, 1, path);
     write_field(g, "ParticleIDs", H5T_NATIVE_LLONG, s.ids, n, 1, path);
+    // SWIFT's older singular names, which yt 4.1's SWIFT frontend reads: links, no copies.
+    for (const auto& [plural, singular] : {std::pair{"Densities", "Density"},
+                                           {"SmoothingLengths", "SmoothingLength"},
+                                           {"InternalEnergies", "InternalEnergy"}})
+      if (H5Lexists(g, plural, H5P_DEFAULT) > 0 &&
+          H5Lcreate_soft(plural, g, singular, H5P_DEFAULT, H5P_DEFAULT) < 0)
+        throw Error(where(path) + ": cannot link PartType0/" + singular);
   }
   if (s.grid_shape != std::array<int, 3>{0, 0, 0}) {
     Handle grid(H5Gcreate2(file, "Grid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
@@ -227,7 +270,10 @@ std::optional<std::vector<T>> read_dataset(hid_t group, std::initializer_list<co
                                            hid_t type, std::size_t n, std::size_t columns,
                                            const std::filesystem::path& path) {
   for (const char* name : names) {
-    if (H5Lexists(group, name, H5P_DEFAULT) <= 0) continue;
+    // (A soft link to a dataset that is gone, e.g. Density to a deleted Densities: absent.)
+    if (H5Lexists(group, name, H5P_DEFAULT) <= 0 ||
+        H5Oexists_by_name(group, name, H5P_DEFAULT) <= 0)
+      continue;
     Handle set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
     if (!set.valid()) dataset_error(path, name, "cannot open");
     if (const auto why = not_a_number_type(H5Dget_type(set.get()))) dataset_error(path, name, *why);

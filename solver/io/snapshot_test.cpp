@@ -334,5 +334,43 @@ assert "Grid" not in f
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
 }
 
+// yt (python3-yt, ci/bootstrap) opens our snapshots with its SWIFT frontend: the dataset
+// type, dimension, time, box, particle count and every density as written. 3D only: yt 4.1's
+// SWIFT frontend sizes its periodicity by Header/Dimension and then fails to index a 1D or 2D
+// file (IndexError in ParticleBitmap), SWIFT's own included (docs/external-codes.md).
+TEST(Snapshot, YtOpensItWithItsSwiftFrontendAndOurDensities) {
+  const std::string python = "/usr/bin/python3";
+  ASSERT_EQ(std::system((python + " -c 'import yt' 2>/dev/null").c_str()), 0)
+      << "yt does not import in " << python << ": install python3-yt (ci/bootstrap)";
+  const auto path = temp_file("for_yt.hdf5");
+  const Snapshot s = random_snapshot(50, 3);
+  write_snapshot(s, path);
+  const auto values = temp_file("densities.txt");
+  {
+    std::ofstream out(values);
+    out.precision(17);
+    for (double rho : s.densities) out << rho << '\n';
+    out << s.time << '\n' << s.box[0] << ' ' << s.box[1] << ' ' << s.box[2] << '\n';
+  }
+  const auto script = temp_file("check_yt.py");
+  std::ofstream(script) << R"(import sys, numpy as np, yt
+yt.set_log_level(50)
+ds = yt.load(sys.argv[1])
+v = np.loadtxt(sys.argv[2], max_rows=50)
+with open(sys.argv[2]) as f:
+    rest = f.read().split()[50:]
+assert type(ds).__name__ == "SwiftDataset", type(ds)
+assert ds.dimensionality == 3
+assert float(ds.current_time.v) == float(rest[0])
+assert list(ds.domain_right_edge.v) == [float(x) for x in rest[1:4]]
+rho = ds.all_data()["PartType0", "Density"].v
+assert len(rho) == 50
+assert np.array_equal(np.sort(rho), np.sort(v)), (rho, v)
+)";
+  const std::string command =
+      python + " " + script.string() + " " + path.string() + " " + values.string();
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+}
+
 }  // namespace
 }  // namespace hydro::io
