@@ -67,7 +67,7 @@ set_tests_properties(verify_disturbed PROPERTIES LABELS unit)
 add_test(NAME external_codes
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_external.py
                  $<TARGET_FILE:verify>)
-set_tests_properties(external_codes PROPERTIES LABELS unit)
+set_tests_properties(external_codes PROPERTIES LABELS verification)
 
 # The docs copy the case table, the names and the key table from the programs: current?
 add_test(NAME docs_current
