@@ -13,7 +13,6 @@
 #include "solver/error.hpp"
 #include "solver/family.hpp"
 #include "solver/first_error.hpp"
-#include "solver/run_config.hpp"
 #include "solver/kernels/kernels.hpp"
 #include "solver/loop.hpp"
 #include "solver/meshless/face_fluxes.hpp"
@@ -21,6 +20,7 @@
 #include "solver/particles/driver.hpp"
 #include "solver/particles/ghosts.hpp"
 #include "solver/particles/simulation.hpp"
+#include "solver/run_config.hpp"
 #include "solver/sources/sources.hpp"
 
 namespace hydro::meshless {
@@ -32,8 +32,7 @@ class Simulation {
   using S = Scheme<Dim>;
   using P = particles::Particles<Dim, Fields<Dim>>;
 
-  explicit Simulation(const RunConfig& config)
-      : Simulation(config, initial_particles(config)) {}
+  explicit Simulation(const RunConfig& config) : Simulation(config, initial_particles(config)) {}
 
   /// A run of `config` from the particles of `ic` (positions, velocities, masses, and the
   /// state's pressures) instead of the scene's initial condition.

@@ -14,13 +14,13 @@
 #include "solver/error.hpp"
 #include "solver/family.hpp"
 #include "solver/first_error.hpp"
-#include "solver/run_config.hpp"
 #include "solver/kernels/kernels.hpp"
 #include "solver/loop.hpp"
 #include "solver/particles/driver.hpp"
 #include "solver/particles/ghosts.hpp"
 #include "solver/particles/simulation.hpp"
 #include "solver/particles/smoothing_length.hpp"
+#include "solver/run_config.hpp"
 #include "solver/sources/sources.hpp"
 #include "solver/sph/scheme.hpp"
 
@@ -33,8 +33,7 @@ class Simulation {
   using S = Scheme<Dim>;
   using P = particles::Particles<Dim, Fields<Dim>>;
 
-  explicit Simulation(const RunConfig& config)
-      : Simulation(config, initial_particles(config)) {}
+  explicit Simulation(const RunConfig& config) : Simulation(config, initial_particles(config)) {}
 
   /// A run of `config` from the particles of `ic` (positions, velocities, masses, and the
   /// state's pressures) instead of the scene's initial condition.
