@@ -41,6 +41,13 @@ std::deque<ExternalCode>& registry() {
   return codes;
 }
 
+/// The loaded code of external:NAME, or null.
+const ExternalCode* registered(std::string_view method) {
+  for (const ExternalCode& code : registry())
+    if (method == std::string(prefix) + code.name) return &code;
+  return nullptr;
+}
+
 /// The shortest text that reads back as exactly `x`.
 std::string exact(double x) {
   char buffer[32];
@@ -254,8 +261,7 @@ bool is_external(std::string_view method) {
 
 const ExternalCode& use_external_code(const std::string& method,
                                       const std::filesystem::path& case_file) {
-  for (const ExternalCode& code : registry())
-    if (method == std::string(prefix) + code.name) return code;
+  if (const ExternalCode* code = registered(method)) return *code;
   const std::string name = method.substr(prefix.size());
   if (name.empty()) throw Error("method '" + method + "': name the code (external:NAME)");
   std::filesystem::path path;
@@ -295,8 +301,7 @@ const ExternalCode& use_external_code(const std::string& method,
 }
 
 const ExternalCode& external_code(std::string_view method) {
-  for (const ExternalCode& code : registry())
-    if (method == std::string(prefix) + code.name) return code;
+  if (const ExternalCode* code = registered(method)) return *code;
   throw Error("method '" + std::string(method) + "': its code description was not loaded");
 }
 
