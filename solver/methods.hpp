@@ -23,6 +23,8 @@ struct MethodInfo {
   std::string_view description;  ///< one line
   Axes axes;
   Equations equations = Equations::euler;
+  /// Starts from particles, so that an IC file's can seed it (initial.type = file, --ic).
+  bool particles = false;
 };
 
 /// Every method of every family, in the families' order, then those added by add_method.

@@ -21,6 +21,11 @@ void validate(const RunConfig& config) {
     throw Error(m.method + ": cfl must lie in (0, 1], got " + std::to_string(m.cfl));
   if (m.resolution < 2)
     throw Error(m.method + ": resolution must be at least 2, got " + std::to_string(m.resolution));
+  if (config.scene.particles && !method_info(m.method).particles)
+    throw Error(
+        m.method + ": does not start from particles, and this scene's are given (" +
+        (std::holds_alternative<FileIC>(config.scene.initial) ? "initial.type = file" : "--ic") +
+        ")");
   const bool scalar = equations_of(config.scene.initial) == Equations::advection;
   if ((method_info(m.method).equations == Equations::advection) != scalar)
     throw Error(m.method + ": needs " +

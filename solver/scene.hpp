@@ -44,8 +44,9 @@ struct Scene : Setting {
   /// Times in [0, t_end], increasing, at which a run shows its state to RunConfig::observe;
   /// steps are cut to end on them, as on t_end.
   std::vector<double> output_times;
-  /// Particles read from an IC file (hydro run --ic, ic::particles_from_file): particle
-  /// methods start from them instead of placing their own. Empty otherwise.
+  /// Particles read from an IC file (initial.type = file, hydro run --ic;
+  /// ic::particles_from_file): particle methods start from them instead of placing their
+  /// own. Empty otherwise.
   std::shared_ptr<const Snapshot> particles;
 
   template <class K>
@@ -67,10 +68,12 @@ struct Scene : Setting {
   }
 
  private:
-  /// The keys of [initial] that place particles (a scalar scene has no particles).
+  /// The keys of [initial] that place particles (a scalar scene has none, a file its own).
   template <class K>
   void particle_keys(K& k) {
-    if (!k.applies(equations_of(initial) == Equations::euler)) return;
+    if (!k.applies(equations_of(initial) == Equations::euler &&
+                   !std::holds_alternative<FileIC>(initial)))
+      return;
     k.choice(arrangement, arrangement_names,
              {"arrangement",
               "particle methods: the particles before the scene's profile (random "

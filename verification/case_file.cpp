@@ -8,6 +8,7 @@
 #include <toml.hpp>
 
 #include "solver/families.hpp"
+#include "solver/ic/ic.hpp"
 #include "verification/case_reader.hpp"
 #include "verification/external.hpp"
 #include "verification/key_table.hpp"
@@ -170,9 +171,32 @@ void read_sweep(Reader& root, Case& c) {
   c.quick_of = read_method_axes(quick, "quick", c.sweep.method, methods_set);
 }
 
+/// initial.type = file: reads the file's particles into the scene. A relative path is the
+/// case file's folder's (the working folder's when --set gives it); the resolved key is the
+/// absolute path, which results.json records.
+void read_particles(Reader& root, Case& c, FileIC& file) {
+  Reader initial = root.sub_reader({"initial", ""});
+  const Value& at = *initial.present("path");
+  std::filesystem::path path = file.path;
+  if (path.is_relative() && where(at, root.context().file) != "--set")
+    path = c.file.parent_path() / path;
+  path = std::filesystem::absolute(path).lexically_normal();
+  if (!std::filesystem::is_regular_file(path))
+    initial.fail(at, "path", "'" + path.string() + "': no such IC file");
+  file.path = path.string();
+  try {
+    c.scene.particles = std::make_shared<const Snapshot>(ic::particles_from_file(c.scene, path));
+  } catch (const Error& e) {
+    initial.fail(at, "path", e.what());
+  }
+  for (auto& [key, text] : root.context().resolved)
+    if (key == "initial.path") text = text_of(Value(file.path));
+}
+
 void read_simulation(Reader& root, Case& c) {
   root.context().scene = &c.scene;
   c.scene.keys(root);
+  if (auto* file = std::get_if<FileIC>(&c.scene.initial)) read_particles(root, c, *file);
   root.table(c.series, {"series", ""});
   if (c.series) c.scene.output_times = c.series->times;
   read_reference(root, c);

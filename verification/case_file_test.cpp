@@ -117,7 +117,7 @@ TEST(CaseFile, FactoryReferenceTakesTheSceneAndTheInitialConditionsParameters) {
   // exact-riemann keeps taking its states from the initial condition.
   const Case sod = load_case(testdata / "valid.toml");
   const auto& r = std::get<reference::ExactRiemannParams>(*sod.reference_params);
-  EXPECT_DOUBLE_EQ(r.right.rho, 0.125);
+  EXPECT_DOUBLE_EQ(r.right->rho, 0.125);
   EXPECT_DOUBLE_EQ(r.x0, 0.5);
 }
 

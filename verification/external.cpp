@@ -296,6 +296,7 @@ const ExternalCode& use_external_code(const std::string& method,
   info.axes = {std::count(code.axes.begin(), code.axes.end(), "kernel") > 0,
                std::count(code.axes.begin(), code.axes.end(), "riemann") > 0,
                std::count(code.axes.begin(), code.axes.end(), "limiter") > 0};
+  info.particles = true;  // it reads the particles of an IC file we write
   add_method(info);
   return code;
 }

@@ -44,8 +44,7 @@ void add_run(CLI::App& app, int& status) {
     if (!opts->method.empty()) parse_axis_option(overrides.axes, "--method", opts->method);
     const SweepPoint point = expand(c, overrides).front();
     if (!opts->ic.empty()) {
-      const std::string_view family = method_info(point.choice.method).family;
-      if (family != sph::Family::name && family != meshless::Family::name)
+      if (!method_info(point.choice.method).particles)
         throw Error("--ic: method '" + point.choice.method +
                     "' does not start from particles (an IC file holds particles: give "
                     "--method sph, mfm or mfv)");

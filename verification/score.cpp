@@ -12,6 +12,12 @@
 namespace hydro::verification {
 
 int resolution_of(const Case& c, std::size_t particles, const std::string& file) {
+  if (c.scene.particles) {  // initial.type = file: the run's particles are the file's
+    if (particles == c.scene.particles->size())
+      return ic::equivalent_resolution(*c.scene.particles);
+    throw Error(file + ": " + std::to_string(particles) + " particles, the IC file of case '" +
+                c.name + "' has " + std::to_string(c.scene.particles->size()));
+  }
   const auto count = [&](int n) { return ic::from_scene(c.scene, n).size(); };
   const int n0 = 64;
   const double guess =

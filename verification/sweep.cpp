@@ -11,6 +11,7 @@
 #include "solver/riemann/riemann.hpp"
 #include "verification/external.hpp"
 #include "verification/fnv1a.hpp"
+#include "verification/runner.hpp"
 
 namespace hydro::verification {
 
@@ -114,6 +115,15 @@ std::vector<SweepPoint> expand(const Case& c, const SweepOverrides& overrides) {
   SweepAxes general = c.sweep;
   if (overrides.quick) apply(general, c.quick);
   apply(general, overrides.axes);
+  if (c.scene.particles) {  // initial.type = file (the case's checks hold for its own axes)
+    for (const std::string& m : general.method)
+      if (!method_info(m).particles)
+        throw Error("--methods: method '" + m +
+                    "' does not start from particles, and initial.type = file gives them");
+    if (!overrides.axes.resolution.empty() && overrides.axes.resolution != c.sweep.resolution)
+      throw Error("--resolutions: initial.type = file: its particles fix the resolution at " +
+                  std::to_string(c.sweep.resolution.front()));
+  }
   std::vector<SweepPoint> out;
   std::set<std::string> seen;
   const MethodChoice defaults;
@@ -178,6 +188,8 @@ std::string run_id(const Case& c, const MethodChoice& ch) {
           "," + number(c.limits.min_dt_fraction) + "\n";
   text += "choice=" + label(ch) + "\n";
   if (is_external(ch.method)) text += "code=" + external_code(ch.method).text + "\n";
+  // The file's content, not only its name (initial.path): a changed file is a new run.
+  if (c.scene.particles) text += "particles=" + state_hash(*c.scene.particles) + "\n";
   Fnv1a h;
   h.add(text);
   return h.hex();

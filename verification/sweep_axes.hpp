@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/ic/ic.hpp"
 #include "solver/kernels/by_name.hpp"
 #include "solver/methods.hpp"
 #include "solver/reconstruction/limiters.hpp"
@@ -36,11 +37,18 @@ struct SweepAxes {
       k.set_default(limiter, std::vector<std::string>{"vanleer"});
       k.set_default(cfl, std::vector<double>{0.8});
     }
-    k.list(resolution,
-           {"resolution", "cells or particles along x", range::in(2, 1e8), !overrides, as});
+    // An IC file's particles fix the resolution (ic::equivalent_resolution).
+    const Snapshot* file = k.scene().particles.get();
+    const int fixed = file ? ic::equivalent_resolution(*file) : 0;
+    if (file && !overrides) k.set_default(resolution, std::vector{fixed});
+    k.list(resolution, {"resolution", "cells or particles along x", range::in(2, 1e8),
+                        !overrides && !file, as});
+    k.check(!file || resolution.empty() || resolution == std::vector{fixed}, "resolution",
+            "initial.type = file: its " + std::to_string(file ? file->size() : 0) +
+                " particles fix the resolution at " + std::to_string(fixed));
     if (!of) {  // a method table has no method axis
       k.choices(method, method_names(), {"method", "methods", {}, !overrides, as});
-      for (const std::string& m : method) check_equations(k, m);
+      for (const std::string& m : method) check_method(k, m);
     }
     const Axes uses = of ? of->axes : Axes{true, true, true};
     k.choices(kernel, kernels::names(), {"kernel", "particle methods: kernels", {}, false, as});
@@ -59,18 +67,21 @@ struct SweepAxes {
   }
 
  private:
-  /// A method of sweep.method must solve the equations of the scene.
+  /// A method of sweep.method must solve the equations of the scene, and start from
+  /// particles when an IC file gives them.
   template <class K>
-  static void check_equations(K& k, const std::string& m) {
+  static void check_method(K& k, const std::string& m) {
     const Scene& s = k.scene();
     const bool scalar = equations_of(s.initial) == Equations::advection;
     const auto known = method_names();
     if (std::find(known.begin(), known.end(), m) == known.end()) return;  // choices() reports it
     const bool advection = method_info(m).equations == Equations::advection;
+    const std::string type(std::visit([](const auto& ic) { return ic.name; }, s.initial));
     k.check(advection == scalar, "method",
             "method '" + m + "' solves the " + (advection ? "advection" : "Euler") + " equation" +
-                (advection ? "" : "s") + " but initial.type = " +
-                std::string(std::visit([](const auto& ic) { return ic.name; }, s.initial)));
+                (advection ? "" : "s") + " but initial.type = " + type);
+    k.check(method_info(m).particles || !std::holds_alternative<FileIC>(s.initial), "method",
+            "method '" + m + "' does not start from particles, and initial.type = file gives them");
   }
 };
 

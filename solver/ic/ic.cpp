@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "solver/error.hpp"
 #include "solver/ic/initial_state.hpp"
@@ -298,6 +299,10 @@ double mean_spacing(const Snapshot& s) {
   return std::pow(volume / static_cast<double>(s.size()), 1.0 / s.dimension);
 }
 
+int equivalent_resolution(const Snapshot& s) {
+  return static_cast<int>(std::max(2.0, std::round(s.box[0] / mean_spacing(s))));
+}
+
 namespace {
 
 /// The scene's arrangement of its mean density, mapped along its profile's axis, each
@@ -330,7 +335,12 @@ Snapshot from_scene(const Scene& scene, int resolution) {
   validate(scene);
   return std::visit(
       [&]<class T>(const T& ic) {
-        if constexpr (!requires { ic.state_at(scene, Point{}, 0.0); }) {
+        if constexpr (std::is_same_v<T, FileIC>) {
+          throw Error(
+              "initial condition: file: its particles are Scene::particles, read by "
+              "the case loader from initial.path");
+          return Snapshot{};
+        } else if constexpr (!requires { ic.state_at(scene, Point{}, 0.0); }) {
           throw Error(std::string("initial condition: ") + std::string(T::name) +
                       " is a grid-only scene (no particles)");
           return Snapshot{};
@@ -488,10 +498,11 @@ Snapshot particles_from_file(const Scene& scene, const std::filesystem::path& pa
         throw Error(file + ": particle " + std::to_string(i) + " lies outside the case's box");
   }
   if (s.pressures.empty()) {
-    if (s.densities.empty() || s.internal_energies.empty())
+    if (s.internal_energies.empty())
       throw Error(file +
-                  ": dataset 'PartType0/Pressures': missing (an IC needs Pressures, or "
-                  "Densities with InternalEnergies)");
+                  ": dataset 'PartType0/InternalEnergies': missing (an IC needs Pressures or "
+                  "InternalEnergies)");
+    if (s.densities.empty()) return s;  // p at the run's first kernel density
     s.pressures.resize(s.size());
     for (std::size_t i = 0; i < s.size(); ++i)
       s.pressures[i] = (scene.gamma - 1) * s.densities[i] * s.internal_energies[i];

@@ -65,12 +65,16 @@ void map_to_profile(Snapshot& s, const AxisProfile& profile);
 /// The mean particle spacing (box volume / N)^(1/dim).
 double mean_spacing(const Snapshot& s);
 
+/// The resolution that particles given by a file stand for: box[0] / mean_spacing, rounded
+/// (at least 2): what a sweep point of initial.type = file records.
+int equivalent_resolution(const Snapshot& s);
+
 /// The particle IC of a scene: the scene's own particles if it places them (riemann), else
 /// the scene's arrangement of its mean density, mapped along the profile's axis where the
 /// density varies along one axis (axis_profile), each particle then given the analytic state
 /// at its final position (ic::gas_state_at), and the scene's finish_particles (Sedov's
 /// energy). Error for advection (grid only) and for an arrangement the scene does not
-/// support, naming the case key.
+/// support, naming the case key. A file scene's particles are Scene::particles (Error here).
 Snapshot from_scene(const Scene& scene, int resolution);
 
 /// Reads the seed C code's ASCII particle IC: lines `ndim = D` and `npart = N`, then one row
@@ -81,7 +85,9 @@ Snapshot read_ascii_ic(const std::filesystem::path& path);
 /// The particles of the IC file `path` for `scene` (hydro run --ic): a SWIFT / GADGET HDF5 file
 /// (told by HDF5's signature; io::read_snapshot) or the seed's ASCII particle IC. Its
 /// dimension and (HDF5) box must be the scene's and its particles inside the box; the
-/// pressures are the file's, else (gamma - 1) rho u from its densities and internal energies.
+/// pressures are the file's, else (gamma - 1) rho u from its densities and internal energies,
+/// else (no densities, as in SWIFT's and GADGET's ICs) none: the internal energies u, from
+/// which a run takes p = (gamma - 1) rho u at its first kernel density (initial_pressure).
 /// Error naming the file and the dataset or attribute otherwise.
 Snapshot particles_from_file(const Scene& scene, const std::filesystem::path& path);
 

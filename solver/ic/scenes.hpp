@@ -7,11 +7,13 @@
 //   particles(s, n)    the scene places its own particles (riemann: a lattice per state)
 //   check_particles(s) Error when particles cannot represent it (piecewise: one density)
 //   finish_particles(s, p)  a correction after the particles got their states (sedov: energy)
+// FileIC has no state: its particles are the file's (Scene::particles).
 // A new scene: its header in ic/scenes/ and one entry here.
 #include <variant>
 
 #include "solver/equations.hpp"
 #include "solver/ic/scenes/advection.hpp"
+#include "solver/ic/scenes/file.hpp"
 #include "solver/ic/scenes/gresho.hpp"
 #include "solver/ic/scenes/hydrostatic.hpp"
 #include "solver/ic/scenes/kelvin_helmholtz.hpp"
@@ -26,7 +28,7 @@ namespace hydro {
 
 using InitialCondition =
     std::variant<RiemannIC, PiecewiseIC, UniformIC, AdvectionIC, SedovIC, NohIC, GreshoIC,
-                 SoundWaveIC, KelvinHelmholtzIC, HydrostaticIC>;
+                 SoundWaveIC, KelvinHelmholtzIC, HydrostaticIC, FileIC>;
 
 /// The equations the initial condition `ic` is a problem of.
 inline Equations equations_of(const InitialCondition& ic) {

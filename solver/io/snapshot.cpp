@@ -390,6 +390,12 @@ Snapshot read_file(const std::filesystem::path& path, Needs needs) {
                           " but dataset 'PartType0/Coordinates' has " + std::to_string(n) +
                           " rows");
   }
+  // GADGET's entropy ICs store A = p / rho^gamma in InternalEnergy (one flag, or one per type).
+  if (const auto flag =
+          read_attribute<int>(h, "Header", "Flag_Entropy_ICs", H5T_NATIVE_INT, 6, path);
+      flag && (*flag)[0] != 0)
+    attribute_error(path, "Header/Flag_Entropy_ICs",
+                    "entropy ICs are not read (give specific internal energies, flag 0)");
   auto required = [&](std::initializer_list<const char*> names, std::size_t columns) {
     auto v = read_dataset<double>(g, names, H5T_NATIVE_DOUBLE, n, columns, path);
     if (!v) dataset_error(path, *names.begin(), "missing");

@@ -16,8 +16,10 @@ struct Family {
       "meshless finite volume and finite mass (Hopkins 2015)";
   static constexpr Axes axes{.kernel = true, .riemann = true, .limiter = true};
   static constexpr std::array<MethodInfo, 2> methods{
-      {{"mfv", name, "meshless finite volume: mass flows through the faces", axes},
-       {"mfm", name, "meshless finite mass: the faces move with the contact", axes}}};
+      {{"mfv", name, "meshless finite volume: mass flows through the faces", axes, Equations::euler,
+        true},
+       {"mfm", name, "meshless finite mass: the faces move with the contact", axes,
+        Equations::euler, true}}};
   /// Peak memory per particle in 1D, 2D, 3D at the default eta (MFM, cubic spline; see sph).
   static constexpr std::array<double, 3> bytes_per_element{1200, 4200, 18000};
   static constexpr double min_elements_for_threads = 2000;  ///< as sph::Family

@@ -35,20 +35,22 @@ class Simulation {
   explicit Simulation(const RunConfig& config) : Simulation(config, initial_particles(config)) {}
 
   /// A run of `config` from the particles of `ic` (positions, velocities, masses, and the
-  /// state's pressures) instead of the scene's initial condition.
+  /// state's pressures or internal energies: particles::InitialHeat) instead of the scene's
+  /// initial condition.
   Simulation(const RunConfig& config, const Snapshot& ic)
       : config_(config),
         scheme_(make_scheme(config)),
         driver_(particles::domain_of<Dim>(config.scene),
                 particles::Walls<Dim>::from_scene(config.scene), ic.size(),
                 particles::driver_options(config)),
-        field_(sources::make_field(config.scene)) {
+        field_(sources::make_field(config.scene)),
+        heat_(ic) {
     particles::load(p_, ic);
     for (std::size_t i = 0; i < ic.size(); ++i) {
       p_.fields.momentum[i] = p_.m[i] * p_.v[i];
       p_.fields.v_old[i] = p_.v[i];
-      p_.fields.energy[i] = ic.pressures[i];  // pressure until the first volumes give E
-      p_.fields.lambda[i].setZero();          // the face closure's first solve starts from 0
+      p_.fields.energy[i] = heat_.held(ic, i);  // until the first volumes give E
+      p_.fields.lambda[i].setZero();            // the face closure's first solve starts from 0
     }
   }
 
@@ -60,7 +62,7 @@ class Simulation {
     driver_.density(scheme_, p_);
     const double g = scheme_.gas.gamma;
     for (std::size_t i = 0; i < real(); ++i) {
-      const double pressure = p_.fields.energy[i];
+      const double pressure = heat_.pressure(p_.fields.energy[i], p_.fields.W[i][0], g);
       p_.fields.energy[i] =
           0.5 * p_.m[i] * p_.v[i].squaredNorm() + pressure * p_.fields.volume[i] / (g - 1);
       p_.fields.entropy[i] = p_.m[i] * scheme_.gas.entropy_function(p_.fields.W[i][0], pressure);
@@ -170,6 +172,7 @@ class Simulation {
   S scheme_;
   particles::Driver<Dim, K, S> driver_;
   sources::Field field_;
+  particles::InitialHeat heat_;  ///< how the IC gave the particles' heat
   P p_;
   long long fallbacks_ = 0;
 };

@@ -28,6 +28,28 @@ void validate_particle_run(const RunConfig& config);
 /// The driver options of a run (eta, threads).
 DriverOptions driver_options(const RunConfig& config);
 
+/// How an IC gives its particles' heat until the first kernel density gives their pressure:
+/// as pressures, or for an IC without pressures (SWIFT's and GADGET's: u and no density) as
+/// specific internal energies u, which stand for p = (gamma - 1) rho u at the kernel density.
+struct InitialHeat {
+  bool specific_energy = false;
+
+  /// Error unless `ic` gives a pressure, or else an internal energy, for every particle.
+  explicit InitialHeat(const Snapshot& ic) : specific_energy(ic.pressures.empty()) {
+    if ((specific_energy ? ic.internal_energies : ic.pressures).size() != ic.size())
+      throw Error("initial particles: " + std::to_string(ic.size()) +
+                  " particles but neither a pressure nor an internal energy for each");
+  }
+  /// What a run holds for particle i until its first kernel density.
+  double held(const Snapshot& ic, std::size_t i) const {
+    return specific_energy ? ic.internal_energies[i] : ic.pressures[i];
+  }
+  /// The pressure that `held` stands for at kernel density rho.
+  double pressure(double held, double rho, double gamma) const {
+    return specific_energy ? (gamma - 1) * rho * held : held;
+  }
+};
+
 /// The core arrays of `p` from the particles of `ic` (positions, velocities, masses, ids);
 /// h = 0, for the driver to solve.
 template <int Dim, class Fields>

@@ -36,7 +36,8 @@ class Simulation {
   explicit Simulation(const RunConfig& config) : Simulation(config, initial_particles(config)) {}
 
   /// A run of `config` from the particles of `ic` (positions, velocities, masses, and the
-  /// state's pressures) instead of the scene's initial condition.
+  /// state's pressures or internal energies: particles::InitialHeat) instead of the scene's
+  /// initial condition.
   Simulation(const RunConfig& config, const Snapshot& ic)
       : config_(config),
         scheme_{IdealGas{config.scene.gamma}, family_options<SphOptions>(config.choice),
@@ -44,14 +45,15 @@ class Simulation {
         driver_(particles::domain_of<Dim>(config.scene),
                 particles::Walls<Dim>::from_scene(config.scene), ic.size(),
                 particles::driver_options(config)),
-        field_(sources::make_field(config.scene)) {
+        field_(sources::make_field(config.scene)),
+        heat_(ic) {
     particles::load(p_, ic);
     for (std::size_t i = 0; i < ic.size(); ++i) {
       p_.fields.w[i] = p_.v[i];
       p_.fields.alpha[i] = scheme_.options.alpha_switch == ViscositySwitch::none
                                ? scheme_.options.alpha
                                : scheme_.options.alpha_min;
-      p_.fields.A[i] = ic.pressures[i];  // pressure until the first density pass gives A
+      p_.fields.A[i] = heat_.held(ic, i);  // until the first density pass gives A
     }
   }
 
@@ -62,7 +64,9 @@ class Simulation {
     driver_.neighbours(p_);
     driver_.density(scheme_, p_);
     for (std::size_t i = 0; i < real(); ++i) {
-      p_.fields.A[i] = scheme_.gas.entropy_function(p_.fields.rho[i], p_.fields.A[i]);
+      const double rho = p_.fields.rho[i];
+      const double pressure = heat_.pressure(p_.fields.A[i], rho, scheme_.gas.gamma);
+      p_.fields.A[i] = scheme_.gas.entropy_function(rho, pressure);
       p_.fields.A_pred[i] = p_.fields.A[i];
     }
     driver_.refresh(p_);
@@ -156,6 +160,7 @@ class Simulation {
   S scheme_;
   particles::Driver<Dim, K, S> driver_;
   sources::Field field_;
+  particles::InitialHeat heat_;  ///< how the IC gave the particles' heat
   P p_;
 };
 

@@ -15,7 +15,12 @@ struct Family {
   static constexpr std::string_view description =
       "density-entropy SPH with grad-h terms and signal-velocity viscosity";
   static constexpr std::array<MethodInfo, 1> methods{
-      {{"sph", name, "density-entropy SPH (Springel & Hernquist 2002)", {.kernel = true}}}};
+      {{"sph",
+        name,
+        "density-entropy SPH (Springel & Hernquist 2002)",
+        {.kernel = true},
+        Equations::euler,
+        true}}};
   /// Peak memory per particle in 1D, 2D, 3D at the default eta (cubic spline, lattice, one
   /// thread; docs/hardening-2026-12-18.md), for the estimate before a run (check_memory).
   static constexpr std::array<double, 3> bytes_per_element{800, 2100, 8300};

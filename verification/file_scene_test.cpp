@@ -1,0 +1,191 @@
+// initial.type = "file": a SWIFT-layout IC written by an independent writer (h5py) becomes the
+// scene's particles; the sweep, the methods and the reference follow from the file; every
+// particle method starts from an IC's internal energies at its own kernel density; and a file
+// holding the built-in scene's particles gives the built-in runs to the last bit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "solver/families.hpp"
+#include "solver/ic/ic.hpp"
+#include "solver/io/snapshot.hpp"
+#include "verification/case_file.hpp"
+#include "verification/measures.hpp"
+#include "verification/runner.hpp"
+#include "verification/sweep.hpp"
+
+namespace hydro::verification {
+namespace {
+
+const std::filesystem::path dir = std::filesystem::path(HYDRO_BINARY_DIR) / "file_scene_test";
+
+/// Writes a 1D SWIFT-style IC with h5py, as SWIFT's makeIC.py scripts do: no densities, no
+/// pressures, specific internal energies; 40 equal-mass particles of a Sod-like tube, dense
+/// on the left (spacing 1/64) and thin on the right (spacing 1/16).
+std::filesystem::path write_swift_ic() {
+  std::filesystem::create_directories(dir);
+  const auto ic = dir / "tube.hdf5", script = dir / "write_ic.py";
+  std::ofstream(script) << R"(import sys, h5py, numpy as np
+x = np.concatenate([(np.arange(32) + 0.5) / 64, 0.5 + (np.arange(8) + 0.5) / 16])
+n = len(x)
+with h5py.File(sys.argv[1], "w") as f:
+    h = f.create_group("Header")
+    h.attrs["BoxSize"] = 1.0
+    h.attrs["Dimension"] = 1
+    h.attrs["NumPart_Total"] = np.array([n, 0, 0, 0, 0, 0], dtype=np.uint32)
+    h.attrs["Flag_Entropy_ICs"] = np.zeros(6, dtype=np.uint32)
+    p = f.create_group("PartType0")
+    c = np.zeros((n, 3)); c[:, 0] = x
+    p["Coordinates"] = c
+    p["Velocities"] = np.zeros((n, 3))
+    p["Masses"] = np.full(n, 1 / 64)
+    p["SmoothingLength"] = np.full(n, 2 / 64)
+    p["InternalEnergy"] = np.where(x < 0.5, 2.5, 2.0)
+    p["ParticleIDs"] = np.arange(1, n + 1, dtype=np.uint64)
+)";
+  const std::string command = "/usr/bin/python3 " + script.string() + " " + ic.string();
+  EXPECT_EQ(std::system(command.c_str()), 0) << command << " (python3-h5py: ci/bootstrap)";
+  return ic;
+}
+
+/// A case of `ic` (path as written in the file) with an exact-riemann reference.
+std::filesystem::path write_case(const std::string& name, const std::string& path,
+                                 const std::string& methods = "\"sph\", \"mfm\", \"mfv\"") {
+  std::filesystem::create_directories(dir);
+  const auto file = dir / (name + ".toml");
+  std::ofstream(file) << "dimension = 1\ngamma = 1.4\nt_end = 0.05\nbox = [1.0]\n"
+                         "boundary = \"transmissive\"\n[initial]\ntype = \"file\"\npath = \""
+                      << path
+                      << "\"\n[reference]\ntype = \"exact-riemann\"\nx0 = 0.5\n"
+                         "left = { rho = 1.0, p = 1.0 }\nright = { rho = 0.25, p = 0.2 }\n"
+                         "[sweep]\nmethod = ["
+                      << methods << "]\n";
+  return file;
+}
+
+std::string message_of(const std::filesystem::path& file,
+                       const std::vector<std::string>& sets = {}) {
+  try {
+    load_case(file, sets);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(FileScene, TheFilesParticlesFixTheSceneAndTheResolution) {
+  write_swift_ic();
+  const Case c = load_case(write_case("tube", "tube.hdf5"));  // beside the case file
+  ASSERT_TRUE(c.scene.particles);
+  EXPECT_EQ(c.scene.particles->size(), 40u);
+  EXPECT_TRUE(c.scene.particles->pressures.empty());  // p from the run's kernel density
+  // 40 particles in a box of 1: the resolution of a uniform spacing of 1/40.
+  EXPECT_EQ(c.sweep.resolution, std::vector<int>{40});
+  bool absolute = false;
+  for (const auto& [k, v] : c.resolved)
+    if (k == "initial.path") absolute = v == "\"" + (dir / "tube.hdf5").string() + "\"";
+  EXPECT_TRUE(absolute) << "results.json names the file it ran";
+  const auto& ref = std::get<reference::ExactRiemannParams>(*c.reference_params);
+  EXPECT_DOUBLE_EQ(ref.right->p, 0.2);
+  for (const SweepPoint& p : expand(c, {})) EXPECT_EQ(p.choice.resolution, 40);
+
+  // What the file fixes cannot be given otherwise; grid methods have no particles to start from.
+  const auto file = write_case("tube", "tube.hdf5");
+  EXPECT_NE(message_of(file, {"sweep.resolution=[64]"}).find("fix the resolution at 40"),
+            std::string::npos);
+  EXPECT_NO_THROW(load_case(file, {"sweep.resolution=[40]"}));
+  EXPECT_NE(message_of(write_case("grid", "tube.hdf5", "\"sph\", \"grid-muscl\""))
+                .find("'grid-muscl' does not start from particles"),
+            std::string::npos);
+  SweepOverrides grid;
+  parse_axis_option(grid.axes, "--methods", "grid-godunov");
+  EXPECT_THROW(expand(c, grid), Error);
+  SweepOverrides finer;
+  parse_axis_option(finer.axes, "--resolutions", "80");
+  EXPECT_THROW(expand(c, finer), Error);
+  EXPECT_NE(message_of(file, {"initial.arrangement=\"glass\""}).find("initial.arrangement"),
+            std::string::npos);
+  // The reference's states: a file scene has none to lend.
+  EXPECT_NE(message_of(file, {"reference={type=\"exact-riemann\", x0=0.5}"})
+                .find("key 'reference.left': required table missing"),
+            std::string::npos);
+  // The seed's ASCII particle IC is a file scene too (its rows give pressures).
+  std::ofstream(dir / "four.txt") << "ndim = 1\nnpart = 4\n0.125 0.25 0 1\n0.375 0.25 0 1\n"
+                                     "0.625 0.25 0 0.5\n0.875 0.25 0 0.5\n";
+  const Case ascii = load_case(write_case("ascii", "four.txt"));
+  ASSERT_TRUE(ascii.scene.particles);
+  EXPECT_EQ(ascii.scene.particles->pressures, (std::vector<double>{1, 1, 0.5, 0.5}));
+  EXPECT_EQ(ascii.sweep.resolution, std::vector<int>{4});
+  // A missing file names the key; --set paths are the working folder's.
+  EXPECT_NE(message_of(write_case("missing", "no-such.hdf5")).find("key 'initial.path'"),
+            std::string::npos);
+  const auto here = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  EXPECT_NO_THROW(load_case(file, {"initial.path=tube.hdf5"}));
+  std::filesystem::current_path(here);
+  EXPECT_NE(message_of(file, {"initial.path=tube.hdf5"}).find("no such IC file"),
+            std::string::npos);
+}
+
+// At t = 0 each particle keeps the file's u, and its pressure is (gamma - 1) rho u at its own
+// kernel density rho: a wrong factor or exponent of the conversion fails by far more than the
+// few roundings of p -> A (or E) -> p.
+TEST(FileScene, EveryParticleMethodStartsFromTheFilesInternalEnergies) {
+  write_swift_ic();
+  const Case c = load_case(write_case("start", "tube.hdf5"), {"t_end=0"});
+  const Reference ref = make_reference(c);
+  const Snapshot& ic = *c.scene.particles;
+  int particle_methods = 0;
+  for (const SweepPoint& point : expand(c, {})) {
+    ++particle_methods;
+    Snapshot s;
+    const RunRecord r = run_point(c, point, run_method, ref, 1, false, &s);
+    ASSERT_EQ(r.status, Status::ok) << point.choice.method << ": " << r.reason;
+    ASSERT_EQ(s.size(), ic.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      EXPECT_NEAR(s.internal_energies[i], ic.internal_energies[i], 1e-14 * ic.internal_energies[i])
+          << point.choice.method << " particle " << i;
+      const double p = 0.4 * s.densities[i] * ic.internal_energies[i];
+      EXPECT_NEAR(s.pressures[i], p, 1e-14 * p) << point.choice.method << " particle " << i;
+    }
+  }
+  EXPECT_EQ(particle_methods, 3);
+}
+
+// The built-in sod's own particles, written to a file with their pressures: the file scene's
+// runs are the built-in runs, bit for bit (the same final state hash).
+TEST(FileScene, AFileOfTheBuiltInParticlesGivesTheBuiltInRuns) {
+  const Case sod = load_case(find_case("sod"), {"sweep.resolution=[64]"});
+  Snapshot particles = ic::from_scene(sod.scene, 64);
+  particles.smoothing_lengths.clear();  // not found yet (0)
+  io::write_snapshot(particles, dir / "sod64.hdf5");
+  const Case file =
+      load_case(write_case("sod64", "sod64.hdf5"),
+                {"t_end=0.2", "reference.right={rho=0.125, p=0.1}", "compare.region=[0.1, 0.9]"});
+  SweepOverrides one;
+  parse_axis_option(one.axes, "--methods", "sph,mfm");
+  parse_axis_option(one.axes, "--kernels", "cubic-spline");
+  parse_axis_option(one.axes, "--riemann", "hllc");
+  parse_axis_option(one.axes, "--limiter", "vanleer");
+  const auto built_in = expand(sod, [&] {
+    SweepOverrides o = one;
+    parse_axis_option(o.axes, "--resolutions", "64");
+    return o;
+  }());
+  const auto from_file = expand(file, one);
+  ASSERT_EQ(built_in.size(), 2u);
+  ASSERT_EQ(from_file.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const RunRecord a = run_point(sod, built_in[k], run_method, make_reference(sod), 1, false);
+    const RunRecord b = run_point(file, from_file[k], run_method, make_reference(file), 1, false);
+    EXPECT_EQ(a.status, Status::ok);
+    EXPECT_EQ(b.state_hash, a.state_hash) << built_in[k].choice.method;
+    EXPECT_EQ(b.errors.at(Field::rho).L1, a.errors.at(Field::rho).L1);
+  }
+}
+
+}  // namespace
+}  // namespace hydro::verification
