@@ -32,6 +32,31 @@ int resolution_of(const Case& c, std::size_t particles, const std::string& file)
               c.name + "' (give --resolutions)");
 }
 
+namespace {
+
+/// A scored snapshot's gas state: its densities and, of pressures and internal energies, the
+/// one it lacks from p = (gamma - 1) rho u (GIZMO and GADGET write no pressures).
+Snapshot read_state(const std::filesystem::path& path, double gamma) {
+  Snapshot s = io::read_snapshot(path);
+  const std::string file = path.string();
+  if (s.densities.empty())
+    throw Error(file + ": dataset 'PartType0/Densities': missing (a scored snapshot needs it)");
+  if (s.pressures.empty() && s.internal_energies.empty())
+    throw Error(file +
+                ": dataset 'PartType0/Pressures': missing, and no InternalEnergies to derive "
+                "it from");
+  const bool derive_p = s.pressures.empty(), derive_u = s.internal_energies.empty();
+  s.pressures.resize(s.size());
+  s.internal_energies.resize(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (derive_p) s.pressures[i] = (gamma - 1) * s.densities[i] * s.internal_energies[i];
+    if (derive_u) s.internal_energies[i] = s.pressures[i] / ((gamma - 1) * s.densities[i]);
+  }
+  return s;
+}
+
+}  // namespace
+
 VerifyOutcome score_snapshots(const Case& c, const std::vector<std::filesystem::path>& snapshots,
                               std::vector<int> resolutions, const std::string& label,
                               VerifyOptions options, std::ostream& log) {
@@ -60,7 +85,7 @@ VerifyOutcome score_snapshots(const Case& c, const std::vector<std::filesystem::
   const Scheme read = [&](const RunConfig& config) {
     if (config.choice.method != label) return run_method(config);  // a converged reference
     RunResult r;
-    r.final = io::read_snapshot(at.at(config.choice.resolution), io::Needs::state);
+    r.final = read_state(at.at(config.choice.resolution), c.scene.gamma);
     if (r.final.dimension != c.scene.dimension)
       throw Error(at.at(config.choice.resolution).string() + ": dimension " +
                   std::to_string(r.final.dimension) + ", the case's is " +

@@ -18,6 +18,7 @@
 """
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -94,6 +95,19 @@ def score(binary, tmp, swept):
     order = {(f["field"], f["norm"]): f["order"] for f in summary["fits"] if f["method"] == "sph"}
     again = {(f["field"], f["norm"]): f["order"] for f in scored["fits"]}
     check(again == order and len(order) == 9, "score: the same fitted orders")
+    # A snapshot without pressures (as GIZMO and GADGET write): p = (gamma - 1) rho u.
+    no_p = os.path.join(tmp, "no-pressures.hdf5")
+    shutil.copy(files[0], no_p)
+    subprocess.run(["/usr/bin/python3", "-c", "import h5py, sys\n"
+                    "with h5py.File(sys.argv[1], 'r+') as f: del f['PartType0/Pressures']",
+                    no_p], check=True)
+    p = verify(binary, "score", "--case", "sod", "--out", os.path.join(tmp, "no_p"), no_p)
+    check(p.returncode == 0, f"score without Pressures exits 0 ({p.stderr.strip()[-200:]})")
+    with open(os.path.join(tmp, "no_p", "sod", "results.json")) as f:
+        derived = json.load(f)["runs"][0]["errors"]["p"]["L1"]
+    given = by_n[sph[0]["resolution"]]["errors"]["p"]["L1"]
+    check(abs(derived - given) <= 1e-12 * given,
+          f"score without Pressures: L1(p) {derived} = {given} (round-off of (gamma-1) rho u)")
     p = verify(binary, "score", "--case", "sod", "--out", out, files[0], files[0])
     check(p.returncode == 2 and "a second snapshot at resolution" in p.stderr,
           f"two snapshots at one resolution: exit 2 ({p.stderr.strip()})")
