@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <variant>
 #include <vector>
 #include "solver/equations.hpp"
@@ -25,11 +26,12 @@ inline constexpr NameTable<Boundary, 3> boundary_names{{{"periodic", Boundary::p
 /// How particle methods place their particles before a scene's profile is applied (case key
 /// `initial.arrangement`; grid methods ignore it). A new arrangement: one value here and one
 /// case in ic::arranged.
-enum class Arrangement { cubic, hexagonal, random, glass };
-inline constexpr NameTable<Arrangement, 4> arrangement_names{{{"cubic", Arrangement::cubic},
+enum class Arrangement { cubic, hexagonal, random, glass, file };
+inline constexpr NameTable<Arrangement, 5> arrangement_names{{{"cubic", Arrangement::cubic},
                                                               {"hexagonal", Arrangement::hexagonal},
                                                               {"random", Arrangement::random},
-                                                              {"glass", Arrangement::glass}}};
+                                                              {"glass", Arrangement::glass},
+                                                              {"file", Arrangement::file}}};
 
 /// What the case's scene fixes, independent of the sweep point (case keys: the top level,
 /// [initial] and [sources]).
@@ -41,6 +43,10 @@ struct Scene : Setting {
   Sources sources;
   Arrangement arrangement = Arrangement::cubic;  ///< particle methods only
   std::uint64_t seed = 1;  ///< of Arrangement::random and glass (its random start)
+  /// Arrangement::file: the tile file as the case gives it (the loader resolves it), and its
+  /// particles, read by the loader (ic::tiled repeats them).
+  std::string arrangement_file;
+  std::shared_ptr<const Snapshot> tile;
   /// Times in [0, t_end], increasing, at which a run shows its state to RunConfig::observe;
   /// steps are cut to end on them, as on t_end.
   std::vector<double> output_times;
@@ -76,8 +82,17 @@ struct Scene : Setting {
       return;
     k.choice(arrangement, arrangement_names,
              {"arrangement",
-              "particle methods: the particles before the scene's profile (random "
-              "relaxed by ic::glass in a periodic box); grid methods ignore it"});
+              "particle methods: the particles before the scene's profile (glass: random "
+              "relaxed by ic::glass in a periodic box; file: copies of the tile "
+              "initial.arrangement_file); grid methods ignore it"});
+    if (k.applies(arrangement == Arrangement::file))
+      k.text(arrangement_file,
+             {"arrangement_file",
+              "arrangement file: a tile of particles in a periodic cube (a glass from another "
+              "code, HDF5), N = n^dim; resolutions are multiples of n; relative to the case "
+              "file's folder (to the working folder in --set)",
+              {},
+              true});
     k.check(arrangement == Arrangement::cubic || !std::holds_alternative<RiemannIC>(initial),
             "arrangement", "riemann places a cubic lattice per state: only \"cubic\" is supported");
     bool periodic = true;

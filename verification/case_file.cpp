@@ -9,6 +9,7 @@
 
 #include "solver/families.hpp"
 #include "solver/ic/ic.hpp"
+#include "solver/io/snapshot.hpp"
 #include "verification/case_reader.hpp"
 #include "verification/external.hpp"
 #include "verification/key_table.hpp"
@@ -171,32 +172,49 @@ void read_sweep(Reader& root, Case& c) {
   c.quick_of = read_method_axes(quick, "quick", c.sweep.method, methods_set);
 }
 
-/// initial.type = file: reads the file's particles into the scene. A relative path is the
-/// case file's folder's (the working folder's when --set gives it); the resolved key is the
-/// absolute path, which results.json records.
-void read_particles(Reader& root, Case& c, FileIC& file) {
+/// Reads with `read` the file that key initial.KEY names, `path`: relative to the case file's
+/// folder (to the working folder when --set gives it), then made absolute in `path` and in the
+/// resolved key (which results.json records). Errors name the key.
+template <class Read>
+auto read_initial_file(Reader& root, const Case& c, const char* key, std::string& path, Read read) {
   Reader initial = root.sub_reader({"initial", ""});
-  const Value& at = *initial.present("path");
-  std::filesystem::path path = file.path;
-  if (path.is_relative() && where(at, root.context().file) != "--set")
-    path = c.file.parent_path() / path;
-  path = std::filesystem::absolute(path).lexically_normal();
-  if (!std::filesystem::is_regular_file(path))
-    initial.fail(at, "path", "'" + path.string() + "': no such IC file");
-  file.path = path.string();
+  const Value& at = *initial.present(key);
+  std::filesystem::path file = path;
+  if (file.is_relative() && where(at, root.context().file) != "--set")
+    file = c.file.parent_path() / file;
+  file = std::filesystem::absolute(file).lexically_normal();
+  if (!std::filesystem::is_regular_file(file))
+    initial.fail(at, key, "'" + file.string() + "': no such IC file");
+  path = file.string();
+  for (auto& [resolved, text] : root.context().resolved)
+    if (resolved == "initial." + std::string(key)) text = text_of(Value(path));
   try {
-    c.scene.particles = std::make_shared<const Snapshot>(ic::particles_from_file(c.scene, path));
+    return read(file);
   } catch (const Error& e) {
-    initial.fail(at, "path", e.what());
+    initial.fail(at, key, e.what());
   }
-  for (auto& [key, text] : root.context().resolved)
-    if (key == "initial.path") text = text_of(Value(file.path));
+}
+
+/// The files of the scene: initial.type = file's particles, initial.arrangement = file's tile.
+void read_scene_files(Reader& root, Case& c) {
+  Scene& s = c.scene;
+  if (auto* file = std::get_if<FileIC>(&s.initial))
+    s.particles = read_initial_file(root, c, "path", file->path, [&](const auto& path) {
+      return std::make_shared<const Snapshot>(ic::particles_from_file(s, path));
+    });
+  if (s.arrangement == Arrangement::file)
+    s.tile =
+        read_initial_file(root, c, "arrangement_file", s.arrangement_file, [&](const auto& path) {
+          Snapshot tile = io::read_snapshot(path);
+          ic::tile_count(tile, s.dimension, path.string());
+          return std::make_shared<const Snapshot>(std::move(tile));
+        });
 }
 
 void read_simulation(Reader& root, Case& c) {
   root.context().scene = &c.scene;
   c.scene.keys(root);
-  if (auto* file = std::get_if<FileIC>(&c.scene.initial)) read_particles(root, c, *file);
+  read_scene_files(root, c);
   root.table(c.series, {"series", ""});
   if (c.series) c.scene.output_times = c.series->times;
   read_reference(root, c);

@@ -136,7 +136,7 @@ TEST(CaseFile, ArrangementAndSeedAreValidatedAndShown) {
   EXPECT_EQ(load_case(file, {"initial.arrangement=random"}).scene.seed, 1u);  // default
   EXPECT_EQ(message_of(file, {"initial.arrangement=glas"}),
             "--set: key 'initial.arrangement': unknown arrangement 'glas' (known: cubic, "
-            "hexagonal, random, glass)");
+            "hexagonal, random, glass, file)");
   // A glass is relaxed in a periodic box (this case's default boundary); walls are an error.
   EXPECT_EQ(load_case(file, {"initial.arrangement=glass"}).scene.arrangement, Arrangement::glass);
   const std::string walled = message_of(file, {"initial.arrangement=glass", "boundary=reflective"});

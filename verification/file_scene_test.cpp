@@ -187,5 +187,65 @@ TEST(FileScene, AFileOfTheBuiltInParticlesGivesTheBuiltInRuns) {
   }
 }
 
+// initial.arrangement = "file": a tile written by h5py (3 x 3 jittered points in a cube of
+// side 2, as a glass from another code) repeated over the box at resolution 6 (2 x 1 copies
+// in a box 1 x 0.5), each copy scaled to its cell, and the scene's state on every particle.
+TEST(FileScene, ATileFileIsAnArrangement) {
+  std::filesystem::create_directories(dir);
+  const auto script = dir / "write_tile.py";
+  std::ofstream(script) << R"(import sys, h5py, numpy as np
+g = (np.arange(3) + 0.5) * 2 / 3
+x, y = np.meshgrid(g, g, indexing="ij")
+c = np.zeros((9, 3)); c[:, 0] = x.ravel() + 0.1; c[:, 1] = y.ravel() - 0.05
+with h5py.File(sys.argv[1], "w") as f:
+    h = f.create_group("Header")
+    h.attrs["BoxSize"] = 2.0
+    h.attrs["Dimension"] = 2
+    h.attrs["NumPart_Total"] = np.array([9, 0, 0, 0, 0, 0], dtype=np.uint32)
+    p = f.create_group("PartType0")
+    p["Coordinates"] = c
+    p["Velocities"] = np.zeros((9, 3))
+    p["Masses"] = np.full(9, 4 / 9)
+    p["InternalEnergy"] = np.ones(9)
+)";
+  const std::string command =
+      "/usr/bin/python3 " + script.string() + " " + (dir / "tile.hdf5").string();
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const auto file = dir / "tiled.toml";
+  std::ofstream(file)
+      << "dimension = 2\ngamma = 1.4\nt_end = 0.01\nbox = [1.0, 0.5]\n"
+         "boundary = \"periodic\"\n[initial]\ntype = \"uniform\"\nrho = 2.0\n"
+         "p = 1.0\nu = 0.5\narrangement = \"file\"\narrangement_file = \"tile.hdf5\"\n"
+         "[sweep]\nresolution = [12]\nmethod = [\"sph\", \"mfm\"]\n";
+  const Case c = load_case(file);
+  ASSERT_TRUE(c.scene.tile);
+  const Snapshot s = ic::from_scene(c.scene, 6);
+  ASSERT_EQ(s.size(), 18u);
+  const Snapshot& tile = *c.scene.tile;
+  double mass = 0;
+  for (std::size_t copy = 0; copy < 2; ++copy)
+    for (std::size_t i = 0; i < 9; ++i) {
+      const std::size_t k = copy * 9 + i;
+      EXPECT_DOUBLE_EQ(s.coordinates[k][0],
+                       (static_cast<double>(copy) + tile.coordinates[i][0] / 2) * 0.5)
+          << k;
+      EXPECT_DOUBLE_EQ(s.coordinates[k][1], tile.coordinates[i][1] / 2 * 0.5) << k;
+      EXPECT_EQ(s.velocities[k][0], 0.5);
+      EXPECT_EQ(s.pressures[k], 1.0);
+      mass += s.masses[k];
+    }
+  EXPECT_NEAR(mass, 2.0 * 0.5, 1e-15);  // rho times the box volume
+  // Resolutions are multiples of the tile's 3 particles per axis; a tile is n^dim particles.
+  EXPECT_THROW(ic::from_scene(c.scene, 4), Error);
+  EXPECT_NE(message_of(file, {"dimension=3", "box=[1.0, 0.5, 0.5]"}).find("a tile of dimension 2"),
+            std::string::npos);
+  // A uniform flow on the tiles (4 x 2 copies) stays a run like any other.
+  for (const SweepPoint& p : expand(c, {})) {
+    const RunRecord r = run_point(c, p, run_method, make_reference(c), 1, false);
+    EXPECT_EQ(r.status, Status::ok) << r.reason;
+    EXPECT_EQ(r.particles, 72u);
+  }
+}
+
 }  // namespace
 }  // namespace hydro::verification

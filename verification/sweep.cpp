@@ -188,8 +188,9 @@ std::string run_id(const Case& c, const MethodChoice& ch) {
           "," + number(c.limits.min_dt_fraction) + "\n";
   text += "choice=" + label(ch) + "\n";
   if (is_external(ch.method)) text += "code=" + external_code(ch.method).text + "\n";
-  // The file's content, not only its name (initial.path): a changed file is a new run.
+  // The files' contents, not only their names: a changed file is a new run.
   if (c.scene.particles) text += "particles=" + state_hash(*c.scene.particles) + "\n";
+  if (c.scene.tile) text += "tile=" + state_hash(*c.scene.tile) + "\n";
   Fnv1a h;
   h.add(text);
   return h.hex();

@@ -46,6 +46,14 @@ struct SweepAxes {
     k.check(!file || resolution.empty() || resolution == std::vector{fixed}, "resolution",
             "initial.type = file: its " + std::to_string(file ? file->size() : 0) +
                 " particles fix the resolution at " + std::to_string(fixed));
+    if (const Snapshot* tile = k.scene().tile.get()) {
+      const int n = ic::tile_count(*tile, k.scene().dimension, k.scene().arrangement_file);
+      for (int r : resolution)
+        k.check(r % n == 0, "resolution",
+                "initial.arrangement = file: " + std::to_string(r) +
+                    " is not a multiple of the tile's " + std::to_string(n) +
+                    " particles per axis");
+    }
     if (!of) {  // a method table has no method axis
       k.choices(method, method_names(), {"method", "methods", {}, !overrides, as});
       for (const std::string& m : method) check_method(k, m);

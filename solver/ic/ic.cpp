@@ -214,8 +214,59 @@ Snapshot riemann(int dim, const std::array<double, 3>& box, const RiemannIC& pro
   return s;
 }
 
+int tile_count(const Snapshot& tile, int dim, const std::string& file) {
+  if (tile.dimension != dim)
+    throw Error(file + ": a tile of dimension " + std::to_string(tile.dimension) +
+                ", the case's dimension is " + std::to_string(dim));
+  for (int d = 1; d < dim; ++d)
+    if (tile.box[d] != tile.box[0])
+      throw Error(file + ": attribute 'Header/BoxSize': a tile is a cube, this box is not");
+  const auto n =
+      static_cast<int>(std::lround(std::pow(static_cast<double>(tile.size()), 1.0 / dim)));
+  if (n < 1 || std::pow(n, dim) != static_cast<double>(tile.size()))
+    throw Error(file + ": " + std::to_string(tile.size()) + " particles: a tile holds n^" +
+                std::to_string(dim) + " (n per axis)");
+  return n;
+}
+
+Snapshot tiled(const Scene& scene, int resolution, const GasState& state) {
+  check_common(scene.dimension, scene.box, resolution, scene.gamma);
+  check_state(state, "uniform");
+  if (!scene.tile) throw Error("initial.arrangement: file: its tile was not read");
+  const Snapshot& tile = *scene.tile;
+  const int n = tile_count(tile, scene.dimension, scene.arrangement_file);
+  if (resolution % n != 0)
+    throw Error("initial.arrangement_file: resolution " + std::to_string(resolution) +
+                " is not a multiple of the tile's " + std::to_string(n) + " particles per axis");
+  // Tiles per axis as the cubic lattice fits its rows: k along x, the others fitted to the box.
+  std::array<int, 3> k =
+      transverse_counts(scene.dimension, scene.box, scene.box[0] * n / resolution);
+  k[0] = resolution / n;
+  std::array<double, 3> side{1, 1, 1};
+  double volume = 1;
+  for (int d = 0; d < scene.dimension; ++d) {
+    side[d] = scene.box[d] / k[d];
+    volume *= scene.box[d];
+  }
+  Snapshot s = empty(scene.dimension, scene.box);
+  const double mass = state.rho * volume / (static_cast<double>(tile.size()) * k[0] * k[1] * k[2]);
+  for_each_lattice_point({0, 0, 0}, {1, 1, 1}, k, [&](const auto& corner) {
+    for (const auto& y : tile.coordinates) {
+      std::array<double, 3> x{0, 0, 0};
+      for (int d = 0; d < scene.dimension; ++d) {
+        // The lattice point is the tile's centre, half a unit above its corner.
+        x[d] = (corner[d] - 0.5 + y[d] / tile.box[d]) * side[d];
+      }
+      add(s, x, mass, state, scene.gamma);
+    }
+  });
+  return s;
+}
+
 Snapshot arranged(const Scene& scene, int resolution, const GasState& state) {
   switch (scene.arrangement) {
+    case Arrangement::file:
+      return tiled(scene, resolution, state);
     case Arrangement::cubic:
       return cubic_lattice(scene.dimension, scene.box, resolution, state, scene.gamma);
     case Arrangement::hexagonal:

@@ -44,10 +44,20 @@ Snapshot random_uniform(int dim, const std::array<double, 3>& box, std::size_t c
 Snapshot riemann(int dim, const std::array<double, 3>& box, const RiemannIC& problem,
                  int resolution, double gamma);
 
+/// The particles per axis of a tile (initial.arrangement = "file"): n with N = n^dim; Error
+/// naming `file` for another dimension, a box that is no cube or N no such power.
+int tile_count(const Snapshot& tile, int dim, const std::string& file);
+
+/// The box filled with copies of Scene::tile (positions in a periodic cube, e.g. a glass from
+/// another code): k = resolution / n copies along x (Error unless a whole number), along the
+/// other axes as many as fit the box as the cubic lattice's rows do, each copy scaled to its
+/// cell; equal masses.
+Snapshot tiled(const Scene& scene, int resolution, const GasState& state);
+
 /// The scene's arrangement (Scene::arrangement) of the uniform `state` with `resolution`
-/// particles along axis 0: cubic_lattice, hexagonal_lattice, or random_uniform with the cubic
-/// lattice's particle count and Scene::seed. Every arrangement fills the box with equal masses
-/// whose total is state.rho times the box volume exactly.
+/// particles along axis 0: cubic_lattice, hexagonal_lattice, random_uniform with the cubic
+/// lattice's particle count and Scene::seed, glass, or tiled. Every arrangement fills the box
+/// with equal masses whose total is state.rho times the box volume exactly.
 Snapshot arranged(const Scene& scene, int resolution, const GasState& state);
 
 /// The profile of a scene whose density varies along one axis (its mass_profile, the density
