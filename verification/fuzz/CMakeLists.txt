@@ -19,11 +19,14 @@ set(manifest "")
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
 set(src ${PROJECT_SOURCE_DIR})
 
-# hydro_fuzz_target(NAME DICT file [FLAGS flags...] [SEEDS folders...]): the libFuzzer
-# executable fuzz_NAME from NAME_fuzz.cpp; its seed folders are SEEDS, corpus/NAME and
-# regressions/NAME (those that exist when it runs); FLAGS are libFuzzer flags of fuzzing runs.
+# hydro_fuzz_target(NAME DICT file [FLAGS flags...] [SEEDS folders...]
+#                   [LIBRARY_CRASHES library GUARD target]): the libFuzzer executable fuzz_NAME
+# from NAME_fuzz.cpp; its seed folders are SEEDS, corpus/NAME and regressions/NAME (those that
+# exist when it runs); FLAGS are libFuzzer flags of fuzzing runs. With LIBRARY_CRASHES, a crash
+# whose faulting frame is in that shared library is accepted when target GUARD survives the
+# input (run_target.sh checks each); any other crash is a finding.
 function(hydro_fuzz_target name)
-  cmake_parse_arguments(ARG "" "DICT" "FLAGS;SEEDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "DICT;LIBRARY_CRASHES;GUARD" "FLAGS;SEEDS" ${ARGN})
   add_executable(fuzz_${name} ${name}_fuzz.cpp)
   target_link_libraries(fuzz_${name} PRIVATE hydro_verification)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
@@ -32,8 +35,9 @@ function(hydro_fuzz_target name)
   set(seeds ${ARG_SEEDS} ${here}/corpus/${name} ${here}/regressions/${name})
   list(JOIN seeds ":" seeds)
   list(JOIN ARG_FLAGS " " flags)
-  # name, executable, dictionary, fuzzing flags, seed folders (one tab-separated line each).
-  set(manifest "${manifest}${name}\t$<TARGET_FILE:fuzz_${name}>\t${ARG_DICT}\t${flags}\t${seeds}\n"
+  # name, executable, dictionary, fuzzing flags, seed folders, library whose crashes are
+  # accepted, guard target (one tab-separated line each).
+  set(manifest "${manifest}${name}\t$<TARGET_FILE:fuzz_${name}>\t${ARG_DICT}\t${flags}\t${seeds}\t${ARG_LIBRARY_CRASHES}\t${ARG_GUARD}\n"
       PARENT_SCOPE)
   set(run ${here}/run_target.sh ${CMAKE_CURRENT_BINARY_DIR}/targets.tsv ${name})
   # Replays every seed and regression input (fast; a fixed finding must stay fixed).
@@ -48,6 +52,10 @@ hydro_fuzz_target(case_file DICT ${here}/case_keys.dict
                   SEEDS ${src}/cases ${src}/verification/testdata)
 hydro_fuzz_target(set DICT ${here}/case_keys.dict)
 hydro_fuzz_target(snapshot DICT ${here}/snapshot.dict SEEDS ${snapshot_seeds})
+# The same reader in this process, in fork mode (HDF5's own crashes end a fuzzing child, not
+# the run): hundreds of inputs per second instead of fuzz_snapshot's twenty.
+hydro_fuzz_target(snapshot_in_process DICT ${here}/snapshot.dict SEEDS ${snapshot_seeds}
+                  FLAGS -fork=1 -ignore_crashes=1 LIBRARY_CRASHES libhdf5 GUARD snapshot)
 hydro_fuzz_target(ascii_ic DICT ${here}/ascii_ic.dict)
 hydro_fuzz_target(riemann DICT ${here}/riemann.dict)
 add_dependencies(fuzz_targets fuzz_snapshot_seeds)
