@@ -3,6 +3,7 @@
 // tests/check_bad_inputs.py.
 #include "verification/case_file.hpp"
 #include "solver/families.hpp"
+#include "verification/load_error.hpp"
 #include "verification/sweep.hpp"
 
 #include <gtest/gtest.h>
@@ -14,16 +15,6 @@ namespace {
 
 const std::filesystem::path testdata =
     std::filesystem::path(HYDRO_SOURCE_DIR) / "verification/testdata";
-
-std::string message_of(const std::filesystem::path& file,
-                       const std::vector<std::string>& sets = {}) {
-  try {
-    load_case(file, sets);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 TEST(CaseFile, ValidCaseResolvesDefaults) {
   const Case c = load_case(testdata / "valid.toml");
@@ -67,19 +58,19 @@ TEST(CaseFile, SetOverridesAndIsValidated) {
   EXPECT_DOUBLE_EQ(std::get<RiemannIC>(c.scene.initial).left.rho, 2.0);
   EXPECT_EQ(c.sweep.method, (std::vector<std::string>{"grid-waf"}));  // bare word = string
   EXPECT_EQ(c.sweep.cfl, (std::vector<double>{0.5}));
-  EXPECT_EQ(message_of(file, {"initial.left.rho=-2"}),
+  EXPECT_EQ(load_error(file, {"initial.left.rho=-2"}),
             "--set: key 'initial.left.rho': value -2 out of range (must be > 0.0)");
-  EXPECT_EQ(message_of(file, {"sweep.limiter=bad"}),
+  EXPECT_EQ(load_error(file, {"sweep.limiter=bad"}),
             "--set: key 'sweep.limiter': unknown limiter 'bad' (known: none, minmod, superbee, "
             "vanleer, mc)");
-  EXPECT_EQ(message_of(file, {"initial.colour=1"}), "--set: key 'initial.colour': unknown key");
-  EXPECT_EQ(message_of(file, {"novalue"}), "--set 'novalue': expected dotted.key=value");
+  EXPECT_EQ(load_error(file, {"initial.colour=1"}), "--set: key 'initial.colour': unknown key");
+  EXPECT_EQ(load_error(file, {"novalue"}), "--set 'novalue': expected dotted.key=value");
 }
 
 TEST(CaseFile, OversizedFileIsRefusedBeforeParsing) {
   const auto file = std::filesystem::path(HYDRO_BINARY_DIR) / "case_file_test_large.toml";
   std::ofstream(file) << "# " << std::string(1 << 20, 'x') << '\n';
-  EXPECT_EQ(message_of(file), file.string() + ": larger than 1048576 bytes");
+  EXPECT_EQ(load_error(file), file.string() + ": larger than 1048576 bytes");
 }
 
 TEST(CaseFile, MethodListFromSetDropsTheTablesOfTheMethodsItLeavesOut) {
@@ -94,7 +85,7 @@ TEST(CaseFile, MethodListFromSetDropsTheTablesOfTheMethodsItLeavesOut) {
   EXPECT_EQ(c.sweep_of.count("mfv"), 0u);
   // The dropped table is still checked against its method.
   std::ofstream(file, std::ios::app) << "kernel = [\"gaussian\"]\n";
-  EXPECT_NE(message_of(file, {"sweep.method=sph"}).find("key 'sweep.mfv.kernel': unknown kernel"),
+  EXPECT_NE(load_error(file, {"sweep.method=sph"}).find("key 'sweep.mfv.kernel': unknown kernel"),
             std::string::npos);
 }
 
@@ -134,26 +125,26 @@ TEST(CaseFile, ArrangementAndSeedAreValidatedAndShown) {
   EXPECT_EQ(r.scene.seed, 7u);
   EXPECT_NE(show_case(r).find("initial.seed = 7\n"), std::string::npos);
   EXPECT_EQ(load_case(file, {"initial.arrangement=random"}).scene.seed, 1u);  // default
-  EXPECT_EQ(message_of(file, {"initial.arrangement=glas"}),
+  EXPECT_EQ(load_error(file, {"initial.arrangement=glas"}),
             "--set: key 'initial.arrangement': unknown arrangement 'glas' (known: cubic, "
             "hexagonal, random, glass, file)");
   // A glass is relaxed in a periodic box (this case's default boundary); walls are an error.
   EXPECT_EQ(load_case(file, {"initial.arrangement=glass"}).scene.arrangement, Arrangement::glass);
-  const std::string walled = message_of(file, {"initial.arrangement=glass", "boundary=reflective"});
+  const std::string walled = load_error(file, {"initial.arrangement=glass", "boundary=reflective"});
   EXPECT_NE(walled.find("key 'initial.arrangement': glass is relaxed in a periodic box"),
             std::string::npos)
       << walled;
-  EXPECT_TRUE(message_of(file, {"initial.arrangement=random", "initial.seed=-1"})
+  EXPECT_TRUE(load_error(file, {"initial.arrangement=random", "initial.seed=-1"})
                   .starts_with("--set: key 'initial.seed': value -1 out of range (must be >= 0.0)"))
-      << message_of(file, {"initial.arrangement=random", "initial.seed=-1"});
-  EXPECT_EQ(message_of(file, {"initial.arrangement=random", "initial.seed=1.5"}),
+      << load_error(file, {"initial.arrangement=random", "initial.seed=-1"});
+  EXPECT_EQ(load_error(file, {"initial.arrangement=random", "initial.seed=1.5"}),
             "--set: key 'initial.seed': expected an integer, got floating");
   // A seed without the random arrangement is named, not silently ignored.
-  EXPECT_NE(message_of(file, {"initial.seed=3"}).find("key 'initial.seed': not used"),
+  EXPECT_NE(load_error(file, {"initial.seed=3"}).find("key 'initial.seed': not used"),
             std::string::npos)
-      << message_of(file, {"initial.seed=3"});
+      << load_error(file, {"initial.seed=3"});
   // Riemann places a cubic lattice per state.
-  EXPECT_EQ(message_of(testdata / "valid.toml", {"initial.arrangement=hexagonal"}),
+  EXPECT_EQ(load_error(testdata / "valid.toml", {"initial.arrangement=hexagonal"}),
             "--set: key 'initial.arrangement': riemann places a cubic lattice per state: only "
             "\"cubic\" is supported");
 }
@@ -189,9 +180,9 @@ TEST(CaseFile, MeshlessTableReachesEverySweepPointAndIsValidated) {
     EXPECT_FALSE(family_options<MeshlessOptions>(p.choice).pairwise_limiter);
   // The option is part of what a run computes, so of its id.
   EXPECT_NE(points[0].id, expand(load_case(file, {"meshless.pairwise_limiter=true"}))[0].id);
-  EXPECT_EQ(message_of(file, {"meshless.pairwise_limiter=1"}),
+  EXPECT_EQ(load_error(file, {"meshless.pairwise_limiter=1"}),
             "--set: key 'meshless.pairwise_limiter': expected a boolean, got integer");
-  EXPECT_EQ(message_of(file, {"meshless.degenerate_limit=10"}),
+  EXPECT_EQ(load_error(file, {"meshless.degenerate_limit=10"}),
             "--set: key 'meshless.degenerate_limit': must be >= meshless.condition_limit");
   // face_closure: off by default, a name, shown, settable, part of the run id.
   EXPECT_EQ(meshless_of(c).face_closure, FaceClosure::none);
@@ -201,7 +192,7 @@ TEST(CaseFile, MeshlessTableReachesEverySweepPointAndIsValidated) {
   EXPECT_EQ(family_options<MeshlessOptions>(expand(closed)[0].choice).face_closure,
             FaceClosure::laplacian);
   EXPECT_NE(points[0].id, expand(closed)[0].id);
-  EXPECT_EQ(message_of(file, {"meshless.face_closure=exact"}),
+  EXPECT_EQ(load_error(file, {"meshless.face_closure=exact"}),
             "--set: key 'meshless.face_closure': unknown face closure 'exact' (known: none, "
             "laplacian)");
   // dual_energy: off (0) by default, a fraction in [0, 1), shown, settable, part of the run id.
@@ -210,7 +201,7 @@ TEST(CaseFile, MeshlessTableReachesEverySweepPointAndIsValidated) {
   const Case dual = load_case(file, {"meshless.dual_energy=1e-3"});
   EXPECT_DOUBLE_EQ(family_options<MeshlessOptions>(expand(dual)[0].choice).dual_energy, 1e-3);
   EXPECT_NE(points[0].id, expand(dual)[0].id);
-  EXPECT_EQ(message_of(file, {"meshless.dual_energy=1.0"}),
+  EXPECT_EQ(load_error(file, {"meshless.dual_energy=1.0"}),
             "--set: key 'meshless.dual_energy': value 1.0 out of range (must be [0.0, 1.0))");
 }
 
@@ -230,10 +221,10 @@ TEST(CaseFile, SphTableReachesEverySweepPointAndIsValidated) {
   }
   EXPECT_NE(points[0].id, expand(load_case(file, {"sph.beta=1.0"}))[0].id);
   EXPECT_EQ(
-      message_of(file, {"sph.alpha_switch=\"cullen\""}).rfind("--set: key 'sph.alpha_switch': ", 0),
+      load_error(file, {"sph.alpha_switch=\"cullen\""}).rfind("--set: key 'sph.alpha_switch': ", 0),
       0u);
-  EXPECT_EQ(message_of(file, {"sph.alpha_min=0.7"}).rfind("--set: key 'sph.alpha_min': ", 0), 0u);
-  EXPECT_EQ(message_of(file, {"sph.alpha_decay=0.0"}).rfind("--set: key 'sph.alpha_decay': ", 0),
+  EXPECT_EQ(load_error(file, {"sph.alpha_min=0.7"}).rfind("--set: key 'sph.alpha_min': ", 0), 0u);
+  EXPECT_EQ(load_error(file, {"sph.alpha_decay=0.0"}).rfind("--set: key 'sph.alpha_decay': ", 0),
             0u);
 }
 

@@ -13,6 +13,7 @@
 #include "solver/ic/ic.hpp"
 #include "solver/io/snapshot.hpp"
 #include "verification/case_file.hpp"
+#include "verification/load_error.hpp"
 #include "verification/measures.hpp"
 #include "verification/runner.hpp"
 #include "verification/sweep.hpp"
@@ -66,16 +67,6 @@ std::filesystem::path write_case(const std::string& name, const std::string& pat
   return file;
 }
 
-std::string message_of(const std::filesystem::path& file,
-                       const std::vector<std::string>& sets = {}) {
-  try {
-    load_case(file, sets);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 TEST(FileScene, TheFilesParticlesFixTheSceneAndTheResolution) {
   write_swift_ic();
   const Case c = load_case(write_case("tube", "tube.hdf5"));  // beside the case file
@@ -94,10 +85,10 @@ TEST(FileScene, TheFilesParticlesFixTheSceneAndTheResolution) {
 
   // What the file fixes cannot be given otherwise; grid methods have no particles to start from.
   const auto file = write_case("tube", "tube.hdf5");
-  EXPECT_NE(message_of(file, {"sweep.resolution=[64]"}).find("fix the resolution at 40"),
+  EXPECT_NE(load_error(file, {"sweep.resolution=[64]"}).find("fix the resolution at 40"),
             std::string::npos);
   EXPECT_NO_THROW(load_case(file, {"sweep.resolution=[40]"}));
-  EXPECT_NE(message_of(write_case("grid", "tube.hdf5", "\"sph\", \"grid-muscl\""))
+  EXPECT_NE(load_error(write_case("grid", "tube.hdf5", "\"sph\", \"grid-muscl\""))
                 .find("'grid-muscl' does not start from particles"),
             std::string::npos);
   SweepOverrides grid;
@@ -106,10 +97,10 @@ TEST(FileScene, TheFilesParticlesFixTheSceneAndTheResolution) {
   SweepOverrides finer;
   parse_axis_option(finer.axes, "--resolutions", "80");
   EXPECT_THROW(expand(c, finer), Error);
-  EXPECT_NE(message_of(file, {"initial.arrangement=\"glass\""}).find("initial.arrangement"),
+  EXPECT_NE(load_error(file, {"initial.arrangement=\"glass\""}).find("initial.arrangement"),
             std::string::npos);
   // The reference's states: a file scene has none to lend.
-  EXPECT_NE(message_of(file, {"reference={type=\"exact-riemann\", x0=0.5}"})
+  EXPECT_NE(load_error(file, {"reference={type=\"exact-riemann\", x0=0.5}"})
                 .find("key 'reference.left': required table missing"),
             std::string::npos);
   // The seed's ASCII particle IC is a file scene too (its rows give pressures).
@@ -120,13 +111,13 @@ TEST(FileScene, TheFilesParticlesFixTheSceneAndTheResolution) {
   EXPECT_EQ(ascii.scene.particles->pressures, (std::vector<double>{1, 1, 0.5, 0.5}));
   EXPECT_EQ(ascii.sweep.resolution, std::vector<int>{4});
   // A missing file names the key; --set paths are the working folder's.
-  EXPECT_NE(message_of(write_case("missing", "no-such.hdf5")).find("key 'initial.path'"),
+  EXPECT_NE(load_error(write_case("missing", "no-such.hdf5")).find("key 'initial.path'"),
             std::string::npos);
   const auto here = std::filesystem::current_path();
   std::filesystem::current_path(dir);
   EXPECT_NO_THROW(load_case(file, {"initial.path=tube.hdf5"}));
   std::filesystem::current_path(here);
-  EXPECT_NE(message_of(file, {"initial.path=tube.hdf5"}).find("no such IC file"),
+  EXPECT_NE(load_error(file, {"initial.path=tube.hdf5"}).find("no such IC file"),
             std::string::npos);
 }
 
@@ -237,7 +228,7 @@ with h5py.File(sys.argv[1], "w") as f:
   EXPECT_NEAR(mass, 2.0 * 0.5, 1e-15);  // rho times the box volume
   // Resolutions are multiples of the tile's 3 particles per axis; a tile is n^dim particles.
   EXPECT_THROW(ic::from_scene(c.scene, 4), Error);
-  EXPECT_NE(message_of(file, {"dimension=3", "box=[1.0, 0.5, 0.5]"}).find("a tile of dimension 2"),
+  EXPECT_NE(load_error(file, {"dimension=3", "box=[1.0, 0.5, 0.5]"}).find("a tile of dimension 2"),
             std::string::npos);
   // A uniform flow on the tiles (4 x 2 copies) stays a run like any other.
   for (const SweepPoint& p : expand(c, {})) {

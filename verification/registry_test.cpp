@@ -11,6 +11,7 @@
 #include "solver/families.hpp"
 #include "solver/kernels/by_name.hpp"
 #include "verification/case_file.hpp"
+#include "verification/load_error.hpp"
 #include "verification/runner.hpp"
 #include "verification/sweep.hpp"
 
@@ -67,16 +68,6 @@ TEST(Registry, EveryFamilyHasItsMethodsAndEveryMethodAFamily) {
   EXPECT_EQ(listed, methods().size());
 }
 
-/// The message of loading `file` with `sets`, which must fail.
-std::string error_of(const std::filesystem::path& file, const std::vector<std::string>& sets) {
-  try {
-    load_case(file, sets);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
 TEST(Registry, ANameMissingFromAListIsAnErrorListingTheKnownOnes) {
   const auto sod = case_for(method_info("mfm"));
   const std::vector<std::string> reference_names = [] {
@@ -100,7 +91,7 @@ TEST(Registry, ANameMissingFromAListIsAnErrorListingTheKnownOnes) {
        "unknown reference 'ritchie' (known: " + joined(reference_names) + ")"},
   };
   for (const auto& [set, message] : cases) {
-    const std::string got = error_of(sod, {set});
+    const std::string got = load_error(sod, {set});
     EXPECT_TRUE(got.starts_with("--set: key '")) << got;
     EXPECT_TRUE(got.ends_with(message)) << got << "\nexpected the end: " << message;
   }
@@ -109,7 +100,7 @@ TEST(Registry, ANameMissingFromAListIsAnErrorListingTheKnownOnes) {
     (scenes.push_back(std::variant_alternative_t<I, InitialCondition>::name), ...);
   }
   (std::make_index_sequence<std::variant_size_v<InitialCondition>>{});
-  EXPECT_TRUE(error_of(sod, {"initial.type=\"vortex\""})
+  EXPECT_TRUE(load_error(sod, {"initial.type=\"vortex\""})
                   .ends_with("unknown initial condition 'vortex' (known: " + joined(scenes) + ")"));
 }
 
