@@ -1,7 +1,9 @@
 #pragma once
 // Run-time names of enumerated choices (solvers, limiters, boundaries...). Each choice keeps
 // one table of {name, value}; parsing an unknown name is an Error that lists the known ones.
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -12,6 +14,16 @@ namespace hydro {
 
 template <class E, std::size_t N>
 using NameTable = std::array<std::pair<std::string_view, E>, N>;
+
+/// Whether `name` can name a file or folder of ours as it is (a case, an outside code, a
+/// label): [A-Za-z0-9._-]+, and not "." or "..".
+inline bool is_plain_name(std::string_view name) {
+  const auto allowed = [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_' || ch == '-';
+  };
+  return !name.empty() && name != "." && name != ".." &&
+         std::all_of(name.begin(), name.end(), allowed);
+}
 
 /// The names of a table, comma separated, for error messages and --help.
 template <class E, std::size_t N>

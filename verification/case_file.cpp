@@ -91,15 +91,6 @@ void use_external_codes(const Value& root, const std::filesystem::path& path) {
   }
 }
 
-/// A case name is a folder name under --out: [A-Za-z0-9._-]+, not "." or "..".
-bool is_case_name(const std::string& name) {
-  const auto allowed = [](char ch) {
-    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_' || ch == '-';
-  };
-  return !name.empty() && name != "." && name != ".." &&
-         std::all_of(name.begin(), name.end(), allowed);
-}
-
 /// The reference's centre, if it has one (the default of compare.centre).
 std::optional<Point> reference_centre(const Case& c) {
   if (!c.reference_params) return std::nullopt;
@@ -255,7 +246,7 @@ Case load_case(const std::filesystem::path& path, const std::vector<std::string>
   c.file = path;
   c.name = path.stem().string();
   t.text(c.name, {"name", ""});
-  t.check(is_case_name(c.name), "name",
+  t.check(is_plain_name(c.name), "name",  // a folder under --out
           "'" + c.name + "' is not a case name (letters, digits, '.', '_', '-'; not . or ..)");
   t.text(c.description, {"description", ""});
   t.choice(c.type, case_type_names, {"type", "", {}, false, {}, "case type"});

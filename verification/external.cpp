@@ -26,6 +26,7 @@
 #include "solver/io/atomic_file.hpp"
 #include "solver/io/snapshot.hpp"
 #include "solver/methods.hpp"
+#include "solver/names.hpp"
 #include "verification/case.hpp"
 #include "verification/case_reader.hpp"
 #include "verification/toml_limits.hpp"
@@ -268,11 +269,9 @@ const ExternalCode& use_external_code(const std::string& method,
   if (name.ends_with(".toml") || name.find('/') != std::string::npos) {
     path = name;
   } else {
-    if (!std::all_of(name.begin(), name.end(), [](char ch) {
-          return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ||
-                 ch == '.';
-        }))
-      throw Error("method '" + method + "': a code name is letters, digits, '-', '_', '.'");
+    if (!is_plain_name(name))
+      throw Error("method '" + method +
+                  "': a code name is letters, digits, '-', '_', '.' (not . or ..)");
     std::string looked;
     for (const auto& folder : code_folders(case_file)) {
       if (std::filesystem::is_regular_file(folder / (name + ".toml"))) {

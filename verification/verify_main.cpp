@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "solver/interrupt.hpp"
+#include "solver/names.hpp"
 #include "verification/case_file.hpp"
 #include "verification/key_table.hpp"
 #include "verification/program.hpp"
@@ -160,13 +161,8 @@ struct ScoreCommand {
                          "' has no runs to score");
     SweepAxes axes;
     if (resolutions) parse_axis_option(axes, "--resolutions", *resolutions);
-    if (!std::all_of(label.begin(), label.end(),
-                     [](char ch) {
-                       return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' ||
-                              ch == '_';
-                     }) ||
-        label.empty())
-      throw hydro::Error("--label '" + label + "': letters, digits, '-' and '_'");
+    if (!hydro::is_plain_name(label))
+      throw hydro::Error("--label '" + label + "': letters, digits, '.', '-', '_' (not . or ..)");
     VerifyOptions options;
     options.out = out;
     options.report = !no_report;
