@@ -282,8 +282,14 @@ std::optional<std::vector<T>> read_dataset(hid_t group, std::initializer_list<co
       dataset_error(path, name,
                     "shape " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
                         ", expected " + std::to_string(n) + " x " + std::to_string(columns));
-    const double bytes = static_cast<double>(n * columns * sizeof(T));
-    if (bytes > max_compression * static_cast<double>(H5Dget_storage_size(set.get())) + 4096)
+    // The storage size is the file's own claim (a damaged one claimed 19 GB: found by
+    // fuzzing), so at most the file's size counts.
+    double storage = static_cast<double>(H5Dget_storage_size(set.get()));
+    std::error_code no_size;
+    const auto file_bytes = std::filesystem::file_size(path, no_size);
+    if (!no_size) storage = std::min(storage, static_cast<double>(file_bytes));
+    const double bytes = static_cast<double>(n) * static_cast<double>(columns) * sizeof(T);
+    if (bytes > max_compression * storage + 4096)
       dataset_error(path, name, "its storage holds fewer values than its shape");
     std::vector<T> values(n * columns);
     if (n > 0 && H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
@@ -436,13 +442,17 @@ Snapshot read_file(const std::filesystem::path& path, Needs needs) {
     const auto shape = read_attribute<int>(grid.get(), "Grid", "Shape", H5T_NATIVE_INT, 3, path);
     if (!shape) attribute_error(path, "Grid/Shape", "missing");
     s.grid_shape = {(*shape)[0], (*shape)[1], (*shape)[2]};
-    long long cells = 1;  // the shape's unused dimensions are 0 (or 1)
+    std::size_t cells = 1;  // the shape's unused dimensions are 0 (or 1)
     for (int d = 0; d < s.dimension; ++d) {
       const int m = s.grid_shape[static_cast<std::size_t>(d)];
       if (m < 1 || m > 1 << 24) attribute_error(path, "Grid/Shape", "entries must be in [1, 2^24]");
-      cells *= m;
+      // Three entries of 2^24 overflow 64 bits (found by fuzzing): compare before multiplying.
+      if (cells > n / static_cast<std::size_t>(m))
+        attribute_error(path, "Grid/Shape",
+                        "more cells than the " + std::to_string(n) + " rows of Coordinates");
+      cells *= static_cast<std::size_t>(m);
     }
-    if (cells != static_cast<long long>(n))
+    if (cells != n)
       attribute_error(
           path, "Grid/Shape",
           std::to_string(cells) + " cells for " + std::to_string(n) + " rows of Coordinates");

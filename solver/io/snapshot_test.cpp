@@ -276,6 +276,38 @@ TEST(Snapshot, DamagedDatasetsAreErrorsNamingThem) {
               H5Fclose(f);
             }),
             file + "Coordinates': its storage holds fewer values than its shape");
+  // A grid of 2^24 cells per axis in 3D: 2^72 cells overflowed the count (found by fuzzing).
+  Snapshot grid = random_snapshot(n, 3);
+  grid.grid_shape = {1 << 24, 1 << 24, 1 << 24};
+  write_snapshot(grid, path);
+  try {
+    read_snapshot(path);
+    ADD_FAILURE() << "no error for a grid of 2^72 cells";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), path.string() +
+                                         ": attribute 'Grid/Shape': more cells than the 4 rows "
+                                         "of Coordinates");
+  }
+}
+
+// Damaged files found by fuzzing on which our reader failed (in process, HDF5 survives them):
+// a grid shape whose cell count overflowed 64 bits (UBSan), and a dataset whose storage claim
+// of 19 GB let a 19 TB read through (an allocation failure). Each is an Error naming it.
+TEST(Snapshot, FilesThatBrokeOurReaderAreErrorsNamingThem) {
+  const auto folder =
+      std::filesystem::path(HYDRO_SOURCE_DIR) / "verification/fuzz/regressions/snapshot_in_process";
+  for (const auto& [file, what] :
+       {std::pair{"grid-shape-cells-overflow", ": attribute 'Grid/Shape': more cells than the "},
+        {"dataset-storage-claim-19gb",
+         ": dataset 'PartType0/Coordinates': its storage holds fewer values than its shape"}}) {
+    const auto path = folder / file;
+    try {
+      read_snapshot_in_this_process(path);
+      ADD_FAILURE() << "no error for " << path;
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).find(path.string() + what), 0u) << e.what();
+    }
+  }
 }
 
 // Damaged files found by fuzzing on which HDF5 1.10 itself reads or writes out of bounds
