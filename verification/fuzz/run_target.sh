@@ -5,6 +5,8 @@
 # Usage: run_target.sh MANIFEST NAME replay            every seed and regression input once
 #        run_target.sh MANIFEST NAME SECONDS [--fresh] fuzz for SECONDS (one job), then print
 #                                   "fuzz NAME: ..." (executions, exec/s, corpus, findings)
+#        run_target.sh MANIFEST NAME triage [FILE...]  a library target's triage (below) of
+#                                   FILEs, default its artifacts (e.g. of a run by hand)
 # Fuzzing starts from the seeds and the work corpus of earlier runs, BUILD/work/NAME, where new
 # inputs go (never into the source tree); with --fresh (ctest) from the seeds alone, into a
 # temporary work corpus, so that the run does not grow with earlier runs. Crash, leak, timeout
@@ -15,7 +17,7 @@
 # survives the input.
 # Exit status: 0 no finding, 1 a finding (its input is named), 2 bad usage.
 set -uo pipefail
-usage="usage: run_target.sh MANIFEST NAME replay|SECONDS [--fresh]"
+usage="usage: run_target.sh MANIFEST NAME replay|SECONDS [--fresh]|triage [FILE...]"
 manifest=${1:?$usage}
 name=${2:?$usage}
 mode=${3:?$usage}
@@ -40,6 +42,42 @@ export ASAN_OPTIONS="detect_leaks=1:${ASAN_OPTIONS:-}:allocator_may_return_null=
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
 export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}suppressions=$(cd "$(dirname "$0")" && pwd)/lsan.supp"
 common=(-rss_limit_mb=2048 -timeout=10 "-artifact_prefix=$artifacts/")
+
+# triage FILE...: sorts a library target's finding inputs into `accepted` (a crash, OOM or
+# timeout whose replay fails inside the library, which the guard target survives) and `kept`.
+triage() {
+  accepted=()
+  kept=()
+  local guard_binary f frame
+  guard_binary=$(awk -F'\t' -v n="$guard" '$1 == n {print $2}' "$manifest")
+  for f in "$@"; do
+    case $(basename "$f") in crash-* | oom-* | timeout-*) ;; *) kept+=("$f"); continue ;; esac
+    frame=$("$binary" "${common[@]}" "$f" 2>&1 | grep -E '^ +#[0-9]+ ' |
+            grep -vE '__sanitizer|fuzzer::|__asan|__interceptor|__lsan|__ubsan| in (malloc|calloc|realloc|free|mem(cpy|move|set)) |libc\.so|/sysdeps/' |
+            head -1)
+    # The guard's child read has its own time limit (60 s): no libFuzzer timeout below it.
+    if [[ $frame == *"$library"* ]] &&
+       "$guard_binary" "${common[@]}" -timeout=150 "$f" > /dev/null 2>&1; then
+      accepted+=("$f")
+    else
+      kept+=("$f")
+      echo "fuzz $name: $f: not a contained $library failure; faulting frame: ${frame:-none}"
+    fi
+  done
+}
+
+if [ "$mode" = triage ]; then
+  if [ -z "$library" ]; then echo "run_target.sh: target '$name' has no library to triage" >&2; exit 2; fi
+  shift 3
+  files=("$@")
+  [ ${#files[@]} -gt 0 ] || mapfile -t files < <(find "$artifacts" -maxdepth 1 -type f \
+                                                \( -name 'crash-*' -o -name 'oom-*' -o -name 'timeout-*' \) | sort)
+  triage "${files[@]}"
+  echo "triage $name: ${#accepted[@]} of ${#files[@]} inputs fail inside $library and are errors" \
+       "through fuzz_$guard; findings: ${kept[*]:-none}"
+  [ ${#kept[@]} -eq 0 ]
+  exit $?
+fi
 
 if [ "$mode" = replay ]; then
   # No max_len: every input is run whole, however long.
@@ -80,21 +118,7 @@ findings=$(find "$artifacts" -maxdepth 1 -type f \( -name 'crash-*' -o -name 'le
 if [ -n "$library" ]; then
   # In fork mode the status is the last crashed job's; the findings decide instead.
   status=0
-  accepted=()
-  kept=()
-  guard_binary=$(awk -F'\t' -v n="$guard" '$1 == n {print $2}' "$manifest")
-  for f in $findings; do
-    case $(basename "$f") in crash-* | oom-* | timeout-*) ;; *) kept+=("$f"); continue ;; esac
-    frame=$("$binary" "${common[@]}" "$f" 2>&1 | grep -E '^ +#[0-9]+ ' |
-            grep -vE '__sanitizer|fuzzer::|__asan|__interceptor|__lsan|__ubsan| in (malloc|calloc|realloc|free|mem(cpy|move|set)) |libc\.so|/sysdeps/' |
-            head -1)
-    if [[ $frame == *"$library"* ]] && "$guard_binary" "${common[@]}" "$f" > /dev/null 2>&1; then
-      accepted+=("$f")
-    else
-      kept+=("$f")
-      echo "fuzz $name: $f: not a contained $library failure; faulting frame: ${frame:-none}"
-    fi
-  done
+  triage $findings
   findings=${kept[*]}
   runs=$(grep -o '^#[0-9]*: cov' "$log" | tail -1 | tr -dc 0-9)
   rate=$((${runs:-0} / (elapsed > 0 ? elapsed : 1)))
