@@ -45,7 +45,8 @@ function(hydro_fuzz_target name)
   set_tests_properties(fuzz_${name}_replay PROPERTIES LABELS unit)
   # A short fuzzing run from the seeds (not the growing work corpus: its length stays 25 s).
   add_test(NAME fuzz_${name} COMMAND ${run} 25 --fresh)
-  set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 300)
+  # (A library target replays its findings and their guard afterwards: minutes at worst.)
+  set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 900)
 endfunction()
 
 hydro_fuzz_target(case_file DICT ${here}/case_keys.dict
