@@ -97,7 +97,7 @@ Snapshot read_ascii_ic(const std::filesystem::path& path);
 /// dimension and (HDF5) box must be the scene's and its particles inside the box; the
 /// pressures are the file's, else (gamma - 1) rho u from its densities and internal energies,
 /// else (no densities, as in SWIFT's and GADGET's ICs) none: the internal energies u, from
-/// which a run takes p = (gamma - 1) rho u at its first kernel density (initial_pressure).
+/// which a run takes p = (gamma - 1) rho u at its first kernel density (particles::InitialHeat).
 /// Error naming the file and the dataset or attribute otherwise.
 Snapshot particles_from_file(const Scene& scene, const std::filesystem::path& path);
 
