@@ -2,15 +2,9 @@
 #include "solver/io/snapshot.hpp"
 
 #include <hdf5.h>
-#include <poll.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdint>
 #include <cstring>
 #include <mutex>
@@ -22,12 +16,9 @@
 #include <utility>
 #include <vector>
 
+#include "solver/child_process.hpp"
 #include "solver/error.hpp"
-#include "solver/interrupt.hpp"
 #include "solver/io/atomic_file.hpp"
-
-// Set by the sanitizers' runtime when linked in (absent, so null, otherwise).
-extern "C" void __sanitizer_set_death_callback(void (*callback)()) __attribute__((weak));
 
 namespace hydro::io {
 namespace {
@@ -477,18 +468,6 @@ Snapshot read_quietly(const std::filesystem::path& path, Needs needs) {
   }
 }
 
-std::string errno_text() {
-  return std::strerror(errno);
-}
-
-/// In a child that may crash: die of the signal itself, without the handlers the parent
-/// installed (a sanitizer's report, a fuzzer's crash artifact, the stop flag).
-void quiet_death() {
-  for (const int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGINT, SIGTERM})
-    std::signal(s, SIG_DFL);
-  if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(nullptr);
-}
-
 /// A snapshot as bytes, member by member (what a reading child sends its parent).
 struct Bytes {
   std::string text;
@@ -534,85 +513,26 @@ void for_each_member(S& s, F f) {
   f(s.ids);
 }
 
-/// Runs `child` in a forked process and returns the bytes it wrote to its pipe, or nullopt
-/// and `why` (died of a signal, an exit status, still running after `seconds`).
-template <class Child>
-std::optional<std::string> in_child_process(Child child, std::string& why, double seconds) {
-  int fds[2];
-  if (::pipe(fds) != 0) throw EnvironmentError("cannot create a pipe: " + errno_text());
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw EnvironmentError("cannot fork a process to read an HDF5 file: " + errno_text());
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    quiet_death();
-    const std::string bytes = child();
-    for (std::size_t done = 0; done < bytes.size();) {
-      const ssize_t n = ::write(fds[1], bytes.data() + done, bytes.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) ::_exit(1);
-      done += static_cast<std::size_t>(n);
-    }
-    ::_exit(0);  // no exit handlers, no flushing of the parent's buffers
-  }
-  ::close(fds[1]);
-  std::string bytes;
-  char buffer[1 << 16];
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  bool late = false;
-  for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
-    pollfd pfd{fds[0], POLLIN, 0};
-    const int ready = left.count() > 0 ? ::poll(&pfd, 1, static_cast<int>(left.count())) : 0;
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready <= 0) {
-      late = true;
-      ::kill(pid, SIGKILL);
-      break;
-    }
-    const ssize_t got = ::read(fds[0], buffer, sizeof buffer);
-    if (got < 0 && errno == EINTR) continue;
-    if (got <= 0) break;
-    bytes.append(buffer, static_cast<std::size_t>(got));
-  }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (late) {
-    why = "was still reading after " + std::to_string(static_cast<int>(seconds)) + " s";
-  } else if (WIFSIGNALED(status)) {
-    why = "died of signal " + std::to_string(WTERMSIG(status));
-  } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes.empty()) {
-    why = "ended with exit status " + std::to_string(WEXITSTATUS(status));
-  } else {
-    return bytes;
-  }
-  return std::nullopt;
-}
 }  // namespace
 
-void write_snapshot(const Snapshot& snapshot, const std::filesystem::path& path) {
-  std::string image;
-  {
-    std::lock_guard lock(hdf5_lock());
-    H5E_auto2_t func = nullptr;
-    void* data = nullptr;
-    H5Eget_auto2(H5E_DEFAULT, &func, &data);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become Error, not stderr noise
-    try {
-      image = file_image(snapshot, path);
-    } catch (...) {
-      H5Eset_auto2(H5E_DEFAULT, func, data);
-      throw;
-    }
+std::string snapshot_image(const Snapshot& snapshot, const std::filesystem::path& path) {
+  std::lock_guard lock(hdf5_lock());
+  H5E_auto2_t func = nullptr;
+  void* data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &func, &data);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become Error, not stderr noise
+  try {
+    std::string image = file_image(snapshot, path);
     H5Eset_auto2(H5E_DEFAULT, func, data);
+    return image;
+  } catch (...) {
+    H5Eset_auto2(H5E_DEFAULT, func, data);
+    throw;
   }
-  write_atomic(path, image);
+}
+
+void write_snapshot(const Snapshot& snapshot, const std::filesystem::path& path) {
+  write_atomic(path, snapshot_image(snapshot, path));
 }
 
 Snapshot read_snapshot(const std::filesystem::path& path, Needs needs) {
@@ -620,8 +540,7 @@ Snapshot read_snapshot(const std::filesystem::path& path, Needs needs) {
   std::error_code no_size;
   const auto size = std::filesystem::file_size(path, no_size);
   const double seconds = 60 + (no_size ? 0 : static_cast<double>(size) / 20e6);  // 20 MB/s
-  std::string why;
-  const auto bytes = in_child_process(
+  const ChildOutcome read = in_child_process(
       [&] {
         Bytes b;
         try {
@@ -638,15 +557,15 @@ Snapshot read_snapshot(const std::filesystem::path& path, Needs needs) {
         }
         return b.text;
       },
-      why, seconds);
-  if (!bytes) {
-    throw_if_interrupted();  // a stop signal reaches the child too
-    throw Error(where(path) + ": the HDF5 library failed on this file (its reading process " + why +
-                "): the file is damaged or not HDF5");
+      seconds);
+  if (!read.bytes) {
+    throw Error(where(path) + ": the HDF5 library failed on this file (its reading process " +
+                read.why + "): the file is damaged or not HDF5");
   }
-  if ((*bytes)[0] == 'e') throw Error(bytes->substr(1));
-  if ((*bytes)[0] == 'm') throw std::bad_alloc();
-  Bytes b{*bytes, 1};
+  const std::string& bytes = *read.bytes;
+  if (bytes[0] == 'e') throw Error(bytes.substr(1));
+  if (bytes[0] == 'm') throw std::bad_alloc();
+  Bytes b{bytes, 1};
   Snapshot s;
   for_each_member(s, [&](auto& m) { b.get(m); });
   return s;

@@ -4,6 +4,7 @@
 // Velocities, Masses, Densities, InternalEnergies, Pressures, SmoothingLengths, ParticleIDs)
 // and, for grid runs, group Grid with the cell shape.
 #include <filesystem>
+#include <string>
 
 #include "solver/snapshot.hpp"
 
@@ -13,6 +14,10 @@ namespace hydro::io {
 /// sees half a file). Throws EnvironmentError naming the path when the file cannot be written
 /// (no temporary file is left behind).
 void write_snapshot(const Snapshot& snapshot, const std::filesystem::path& path);
+
+/// The bytes write_snapshot writes to `path` (named in its errors), built in memory: what a
+/// worker rank without the output folder sends to rank 0 (verification/mpi_farm.hpp).
+std::string snapshot_image(const Snapshot& snapshot, const std::filesystem::path& path);
 
 /// What a reader needs from a file: particles (an IC: coordinates, velocities, masses) or a
 /// whole gas state (also densities, internal energies and pressures, e.g. a reference).
