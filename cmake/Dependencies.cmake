@@ -18,6 +18,15 @@ hydro_require(nlohmann_json nlohmann-json3-dev)
 hydro_require(toml11 libtoml11-dev)
 hydro_require(CLI11 libcli11-dev)
 
+# MPI is optional: with it `mpirun -n R verify ...` farms a sweep over ranks; without it
+# verify runs alone, exactly as with MPI and one rank.
+find_package(MPI COMPONENTS CXX QUIET)
+option(HYDRO_MPI "verify farms sweeps over MPI ranks (default: on when MPI is found)"
+       ${MPI_CXX_FOUND})
+if(HYDRO_MPI)
+  hydro_require(MPI "libopenmpi-dev" COMPONENTS CXX)
+endif()
+
 # The Python that runs the report generator must import matplotlib, numpy and h5py; the
 # python3 first on PATH may lack them (Debian's packages install for /usr/bin/python3).
 if(DEFINED ENV{HYDRO_PYTHON})

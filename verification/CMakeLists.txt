@@ -4,6 +4,12 @@ hydro_library(hydro_verification ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(hydro_verification PUBLIC
   HYDRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HYDRO_VERSION="${PROJECT_VERSION}"
   HYDRO_PYTHON="${HYDRO_PYTHON}")
+if(HYDRO_MPI)
+  target_link_libraries(hydro_verification PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(hydro_verification PUBLIC HYDRO_MPI=1)
+else()
+  target_compile_definitions(hydro_verification PUBLIC HYDRO_MPI=0)
+endif()
 
 add_executable(hydro hydro_main.cpp)
 target_link_libraries(hydro PRIVATE hydro_verification)
@@ -68,6 +74,15 @@ add_test(NAME external_codes
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_external.py
                  $<TARGET_FILE:verify>)
 set_tests_properties(external_codes PROPERTIES LABELS verification)
+
+# `mpirun -n 1/2/3 verify` equals `verify --jobs 1` but for cost; resumes across MPI and not;
+# a killed run or a stopped worker rank costs one run (tests/check_mpi.py).
+if(HYDRO_MPI)
+  add_test(NAME verify_mpi
+           COMMAND ${HYDRO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_mpi.py
+                   $<TARGET_FILE:verify>)
+  set_tests_properties(verify_mpi PROPERTIES LABELS mpi TIMEOUT 900)
+endif()
 
 # The docs copy the case table, the names and the key table from the programs: current?
 add_test(NAME docs_current

@@ -43,6 +43,7 @@ struct RunRecord {
   bool reused = false;      ///< taken from a previous results.json
   std::string formulation;  ///< the scheme as run (RunResult::formulation), or ""
   std::vector<std::pair<std::string, double>> parameters;  ///< its parameters
+  int rank = 0;  ///< the MPI rank that ran it (0 without MPI): the progress line's, not recorded
 
   /// CPU seconds per element-step (0 when no step was taken).
   double cost_per_element_step() const {

@@ -144,11 +144,17 @@ RunRecord run_point(const Case& c, const SweepPoint& point, const Scheme& scheme
   return rec;
 }
 
+double estimated_cost(const Case& c, const SweepPoint& point) {
+  const RunConfig config{c.scene, point.choice, c.limits, 1, {}};
+  return estimated_elements(config) * point.choice.resolution / point.choice.cfl;
+}
+
 std::vector<RunRecord> run_points(const Case& c, std::span<const SweepPoint> points,
-                                  const Scheme& scheme, int jobs, const OnFinished& on_finished) {
+                                  const Scheme& scheme, int jobs, int threads,
+                                  const OnFinished& on_finished) {
   if (jobs <= 0) jobs = hardware_cores();
   const int workers = std::max(1, std::min<int>(jobs, static_cast<int>(points.size())));
-  const int threads = threads_per_run(jobs);
+  if (threads <= 0) threads = threads_per_run(jobs);
   const Reference reference = make_reference(c);
   std::vector<RunRecord> records(points.size());
   std::atomic<std::size_t> next{0};  // work distribution only; results go to fixed slots

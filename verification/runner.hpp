@@ -31,11 +31,24 @@ RunRecord run_point(const Case& c, const SweepPoint& point, const Scheme& scheme
 /// callback may complete, e.g. with the snapshot's path) and its final state.
 using OnFinished = std::function<void(std::size_t index, RunRecord& record, const Snapshot&)>;
 
-/// Runs `points` on `jobs` workers (0 = hardware cores) and returns the records in the
-/// order of `points`. After a stop request (solver/interrupt.hpp) the running points are
-/// abandoned, the finished ones have been reported, and Interrupted is thrown.
+/// Runs `points` on `jobs` workers (0 = hardware cores), each run with `threads` OpenMP
+/// threads (0 = threads_per_run(jobs)), and returns the records in the order of `points`.
+/// After a stop request (solver/interrupt.hpp) the running points are abandoned, the
+/// finished ones have been reported, and Interrupted is thrown.
 std::vector<RunRecord> run_points(const Case& c, std::span<const SweepPoint> points,
-                                  const Scheme& scheme, int jobs, const OnFinished& on_finished);
+                                  const Scheme& scheme, int jobs, int threads,
+                                  const OnFinished& on_finished);
+
+/// Runs a sweep's points elsewhere instead of run_points here: the MPI farm of rank 0
+/// (verification/mpi_farm.hpp). Same contract as run_points, without the records returned.
+struct PointFarm {
+  std::string where;  ///< for the log, e.g. "2 MPI worker ranks, 1 thread per run"
+  std::function<void(const Case&, std::span<const SweepPoint>, const OnFinished&)> run;
+};
+
+/// A rough cost of a point for ordering work, largest first: elements x resolution / cfl
+/// (elements x steps, the step count scaling as resolution / cfl).
+double estimated_cost(const Case& c, const SweepPoint& point);
 
 /// FNV-1a 64 of the final state's arrays (coordinates, velocities, masses, densities, internal
 /// energies, pressures, smoothing lengths, ids, in that order), as 16 hex digits: equal hashes

@@ -53,6 +53,7 @@ class Progress {
       log_ << "  L1(" << name_of(field_names, f) << ")=" << std::setprecision(3) << n.L1;
     }
     log_ << "  " << std::setprecision(3) << r.wall_s << " s";
+    if (r.rank > 0) log_ << "  rank " << r.rank;
     if (!r.reason.empty()) log_ << "  (" << r.reason << ')';
     log_ << '\n' << std::flush;
   }
@@ -178,23 +179,26 @@ void run_pending(const Case& c, const VerifyOptions& options, const std::filesys
                  const Scheme& scheme, Plan& p, std::ostream& log) {
   Progress progress(log, p.pending.size(), options.live);
   std::filesystem::create_directories(folder / "runs");
-  run_points(c, p.pending, scheme, options.jobs,
-             [&](std::size_t i, RunRecord& rec, const Snapshot& snap) {
-               if (options.snapshots && snap.size() > 0) {
-                 const std::string rel = "runs/" + rec.id + ".hdf5";
-                 io::write_snapshot(snap, folder / rel);
-                 rec.snapshot = rel;
-               }
-               try {
-                 write_run(folder, rec);  // last: its presence means the run is complete
-               } catch (...) {
-                 std::error_code ignored;  // no snapshot without its record
-                 if (!rec.snapshot.empty()) std::filesystem::remove(folder / rec.snapshot, ignored);
-                 throw;
-               }
-               p.slots[p.pending_slot[i]] = rec;
-               progress.finished(rec);
-             });
+  const OnFinished keep = [&](std::size_t i, RunRecord& rec, const Snapshot& snap) {
+    if (options.snapshots && snap.size() > 0) {
+      const std::string rel = "runs/" + rec.id + ".hdf5";
+      io::write_snapshot(snap, folder / rel);
+      rec.snapshot = rel;
+    }
+    try {
+      write_run(folder, rec);  // last: its presence means the run is complete
+    } catch (...) {
+      std::error_code ignored;  // no snapshot without its record
+      if (!rec.snapshot.empty()) std::filesystem::remove(folder / rec.snapshot, ignored);
+      throw;
+    }
+    p.slots[p.pending_slot[i]] = rec;
+    progress.finished(rec);
+  };
+  if (options.farm.run)
+    options.farm.run(c, p.pending, keep);
+  else
+    run_points(c, p.pending, scheme, options.jobs, options.threads, keep);
 }
 
 /// The runs that did not end ok, listed; 1 unless they are all allowed unstable runs.
@@ -219,8 +223,11 @@ void verify_sweep(const Case& c, const VerifyOptions& options, const std::filesy
   Plan p = plan(c, options, folder);
   outcome.reused = p.reused;
   log << c.name << ": " << p.points.size() << " runs (" << p.reused << " reused from "
-      << (folder / "runs").string() << "), jobs "
-      << (options.jobs > 0 ? options.jobs : hardware_cores()) << '\n';
+      << (folder / "runs").string() << "), "
+      << (options.farm.run
+              ? options.farm.where
+              : "jobs " + std::to_string(options.jobs > 0 ? options.jobs : hardware_cores()))
+      << '\n';
   try {
     run_pending(c, options, folder, scheme, p, log);
   } catch (const Interrupted&) {
@@ -241,6 +248,13 @@ void verify_sweep(const Case& c, const VerifyOptions& options, const std::filesy
 }
 
 }  // namespace
+
+Scheme case_scheme(const Case& c, const std::filesystem::path& case_folder, const Scheme& scheme) {
+  return [&c, case_folder, scheme](const RunConfig& config) {
+    if (!is_external(config.choice.method)) return scheme(config);
+    return run_external(c, config, case_folder / "external" / run_id(c, config.choice));
+  };
+}
 
 VerifyOutcome verify_case(const Case& input, const VerifyOptions& options, std::ostream& log,
                           const Scheme& scheme) {
@@ -266,12 +280,7 @@ VerifyOutcome verify_case(const Case& input, const VerifyOptions& options, std::
     io::write_atomic(folder / "results.json", checks_json(c, header, checks).dump(1) + "\n");
     log << checks.table;
   } else {
-    // Outside codes (external:NAME) run in their own folders; the rest by `scheme`.
-    const Scheme with_external = [&](const RunConfig& config) {
-      if (!is_external(config.choice.method)) return scheme(config);
-      return run_external(c, config, folder / "external" / run_id(c, config.choice));
-    };
-    verify_sweep(c, options, folder, header, with_external, outcome, log);
+    verify_sweep(c, options, folder, header, case_scheme(c, folder, scheme), outcome, log);
   }
   for (const auto& v : outcome.verdicts) {
     log << (v.pass ? "PASS " : "FAIL ") << v.what;

@@ -12,7 +12,10 @@ namespace hydro::verification {
 
 struct VerifyOptions {
   SweepOverrides overrides;
-  int jobs = 0;  ///< 0 = hardware cores
+  int jobs = 0;           ///< 0 = hardware cores
+  int threads = 0;        ///< OpenMP threads per run; 0 = threads_per_run(jobs) (1 under MPI)
+  PointFarm farm;         ///< set (farm.run): the points run there (MPI rank 0), not on `jobs` here
+  bool shared_fs = true;  ///< MPI: every rank sees `out` (else snapshots travel to rank 0)
   std::filesystem::path out = "verify-results";
   bool report = true;     ///< run reports/make_report.py afterwards
   bool fresh = false;     ///< rerun finished points too
@@ -35,6 +38,10 @@ struct VerifyOutcome {
 /// finished runs and throws Interrupted.
 VerifyOutcome verify_case(const Case& c, const VerifyOptions& options, std::ostream& log,
                           const Scheme& scheme = run_method);
+
+/// The scheme of case `c`'s runs: outside codes (external:NAME) run in
+/// case_folder/external/<run id>, every other method by `scheme`.
+Scheme case_scheme(const Case& c, const std::filesystem::path& case_folder, const Scheme& scheme);
 
 /// The fits as a text table (method, field, norm, order +- stderr, resolutions).
 std::string fits_table(const std::vector<Fit>& fits);

@@ -13,6 +13,7 @@
 #include "solver/names.hpp"
 #include "verification/case_file.hpp"
 #include "verification/key_table.hpp"
+#include "verification/mpi_farm.hpp"
 #include "verification/program.hpp"
 #include "verification/score.hpp"
 #include "verification/verify.hpp"
@@ -23,13 +24,15 @@ using namespace hydro::verification;
 
 /// The command line of verify.
 struct Command {
-  bool list = false, quick = false, no_report = false, fresh = false, show = false, no_wait = false;
+  bool list = false, quick = false, no_report = false, fresh = false, show = false, no_wait = false,
+       no_shared_fs = false;
   std::string case_name;
   // Optional: given empty ('') is an error, not the same as not given.
   std::optional<std::string> kernels, methods, resolutions, eta, riemann, limiter, cfl;
   std::vector<std::string> sets;
   VerifyOptions options;
   std::string out = options.out.string();
+  MpiFarm* farm = nullptr;  ///< under mpirun with 2 or more ranks
 
   void add_options(CLI::App& app) {
     app.add_flag("--list", list, "list the cases with their descriptions");
@@ -44,6 +47,11 @@ struct Command {
     app.add_option("--cfl", cfl, "c1,c2 (replaces sweep.cfl)");
     app.add_option("--jobs", options.jobs, "concurrent runs (default: hardware cores)")
         ->check(CLI::Range(1, 4096));
+    app.add_option("--threads", options.threads,
+                   "OpenMP threads per run (default: all cores with --jobs 1, else 1; 1 under MPI)")
+        ->check(CLI::Range(1, 4096));
+    app.add_flag("--no-shared-fs", no_shared_fs,
+                 "MPI: the worker ranks do not see --out; their snapshots travel to rank 0");
     app.add_option("--out", out, "output folder (default: " + out + ")");
     app.add_flag("--quick", quick, "use the case's [quick] sweep (for ctest)");
     app.add_flag("--no-report", no_report, "do not run reports/make_report.py");
@@ -74,6 +82,10 @@ struct Command {
     options.wait = !no_wait;
     options.live = isatty(STDERR_FILENO) != 0;
     for (int i = 0; i < argc; ++i) options.command += (i ? " " : "") + std::string(argv[i]);
+    if (no_shared_fs && !farm)
+      throw hydro::Error("--no-shared-fs: only under mpirun (or srun) with 2 or more ranks");
+    options.shared_fs = !no_shared_fs;
+    if (farm && farm->rank() == 0) options.farm = farm->dispatcher(options, std::cerr);
   }
 
   /// Runs what the command line asks; returns the exit status of the cases (0 or 1).
@@ -107,6 +119,10 @@ struct Command {
         case_name == "all" ? list_cases(argv0) : find_cases(case_name, argv0);  // or NAME-*
     std::vector<Case> cases;
     for (const auto& f : files) cases.push_back(load_case(f, sets));  // all validated first
+    if (farm && farm->rank() > 0) {  // an MPI worker: rank 0 sends it the points to run
+      if (!show) farm->serve(cases, options);
+      return 0;
+    }
     int status = 0;
     for (const auto& c : cases) {
       if (show)
@@ -134,6 +150,7 @@ struct ScoreCommand {
   std::vector<std::string> sets, snapshots;
   bool no_report = false;
   int jobs = 0;
+  const MpiFarm* farm = nullptr;  ///< scoring runs on rank 0 alone
 
   CLI::App* add(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
@@ -154,6 +171,7 @@ struct ScoreCommand {
 
   int run(int argc, char** argv) {
     if (out.empty()) throw hydro::Error("--out: empty folder name");
+    if (farm && farm->rank() > 0) return 0;
     const Case c = load_case(find_case(case_name, argv[0]), sets);
     if (c.type != CaseType::simulation)
       throw hydro::Error(c.file.string() + ": case type '" +
@@ -176,6 +194,7 @@ struct ScoreCommand {
 
 int main(int argc, char** argv) {
   hydro::program::wait_passively(argv);
+  const std::unique_ptr<MpiFarm> farm = MpiFarm::join(argc, argv);  // before any OpenMP region
   // GSL's default handler aborts and is not thread-safe to toggle: off once, for the whole
   // process; every GSL call checks its returned status.
   gsl_set_error_handler_off();
@@ -183,8 +202,10 @@ int main(int argc, char** argv) {
   CLI::App app{"verify: sweep a case, compare with its reference, fit orders, check bounds",
                "verify"};
   Command command;
+  command.farm = farm.get();
   command.add_options(app);
   ScoreCommand score;
+  score.farm = farm.get();
   CLI::App* score_app = score.add(app);
   int status = 0;
   score_app->callback([&] { status = score.run(argc, argv); });
