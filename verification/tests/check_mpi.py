@@ -167,15 +167,26 @@ def killed(verify, tmp):
     case = os.path.join(tmp, "farm.toml")
     with open(case, "w") as f:
         f.write(SLOW_CASE)
+    def disturbed(name, target, signal_number):
+        """Runs the slow sweep on 3 ranks, sends `signal_number` to the first process `target`
+        finds; returns whether it found one, the exit status, stderr and the records."""
+        out = os.path.join(tmp, name)
+        p = subprocess.Popen(command(verify, case, out, 3), env=ENV, stderr=subprocess.PIPE)
+        found = wait_for(lambda: target(p.pid, out), p)
+        if found:
+            os.kill(found[0], signal_number)
+        rc = p.wait(timeout=300)
+        err = p.stderr.read().decode(errors="replace")
+        records = [f for f in os.listdir(os.path.join(out, "farm", "runs")) if f.endswith(".json")]
+        return out, bool(found), rc, err, records
+
+    def busy_workers(mpirun, out):
+        return [r for r in children(mpirun) if mpi_rank(r) > 0 and children(r)]
+
     # A run process (a child of a worker rank) killed with SIGKILL.
-    out = os.path.join(tmp, "killed-run")
-    p = subprocess.Popen(command(verify, case, out, 3), env=ENV, stderr=subprocess.PIPE)
-    worker_runs = lambda: [c for rank in children(p.pid) if mpi_rank(rank) > 0
-                           for c in children(rank)]
-    found = wait_for(worker_runs, p)
-    if found:
-        os.kill(found[0], signal.SIGKILL)
-    rc = p.wait(timeout=300)
+    out, found, rc, err, _ = disturbed(
+        "killed-run", lambda mpirun, out: [c for r in busy_workers(mpirun, out)
+                                           for c in children(r)], signal.SIGKILL)
     runs = results(out, "farm")["runs"]
     failed = [r for r in runs if r["status"] == "failed"]
     check(found and rc == 1 and len(runs) == SLOW_POINTS and len(failed) == 1
@@ -187,15 +198,7 @@ def killed(verify, tmp):
     check(rc == 0 and reused(err) == SLOW_POINTS - 1,
           f"the rerun redid only the killed run (reused {reused(err)}, exit {rc})")
     # A worker rank stopped by SIGTERM.
-    out = os.path.join(tmp, "stopped-rank")
-    p = subprocess.Popen(command(verify, case, out, 3), env=ENV, stderr=subprocess.PIPE)
-    busy_worker = lambda: [rank for rank in children(p.pid)
-                           if mpi_rank(rank) > 0 and children(rank)]
-    found = wait_for(busy_worker, p)
-    if found:
-        os.kill(found[0], signal.SIGTERM)
-    rc = p.wait(timeout=300)
-    err = p.stderr.read().decode(errors="replace")
+    out, found, rc, err, _ = disturbed("stopped-rank", busy_workers, signal.SIGTERM)
     runs = results(out, "farm")["runs"]
     failed = [r for r in runs if r["status"] == "failed"]
     check(found and rc == 1 and len(runs) == SLOW_POINTS and len(failed) == 1
@@ -206,17 +209,14 @@ def killed(verify, tmp):
     rc, err = run(verify, case, out, 3)
     check(rc == 0 and reused(err) == SLOW_POINTS - 1,
           f"the rerun completed the sweep (reused {reused(err)}, exit {rc})")
-    # A worker rank killed outright: mpirun ends the job, rank 0 keeps what finished.
-    out = os.path.join(tmp, "killed-rank")
-    p = subprocess.Popen(command(verify, case, out, 3), env=ENV, stderr=subprocess.PIPE)
-    found = wait_for(lambda: [r for r in children(p.pid) if mpi_rank(r) > 0 and children(r)
-                              and os.path.isdir(os.path.join(out, "farm", "runs"))
-                              and any(f.endswith(".json")
-                                      for f in os.listdir(os.path.join(out, "farm", "runs")))], p)
-    if found:
-        os.kill(found[0], signal.SIGKILL)
-    rc = p.wait(timeout=300)
-    kept = [f for f in os.listdir(os.path.join(out, "farm", "runs")) if f.endswith(".json")]
+    # A worker rank killed outright once a run has finished: mpirun ends the job, and rank 0
+    # keeps what finished.
+    def busy_after_a_run(mpirun, out):
+        runs = os.path.join(out, "farm", "runs")
+        done = os.path.isdir(runs) and any(f.endswith(".json") for f in os.listdir(runs))
+        return busy_workers(mpirun, out) if done else []
+
+    out, found, rc, err, kept = disturbed("killed-rank", busy_after_a_run, signal.SIGKILL)
     rc2, err = run(verify, case, out, 0)
     check(found and rc != 0 and len(kept) >= 1 and rc2 == 0 and reused(err) == len(kept),
           f"a worker rank killed: the job ended ({rc}), its {len(kept)} finished runs kept and "
