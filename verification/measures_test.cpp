@@ -268,5 +268,76 @@ TEST(Expectations, StatusBoundMatchesStatusAndReason) {
   EXPECT_FALSE(v[0].pass);
 }
 
+/// One run of `method` at `resolution` with L1(rho) = `l1` and a front `offset` cells off.
+RunRecord run_of(const std::string& method, int resolution, double l1,
+                 std::optional<double> offset = std::nullopt) {
+  RunRecord r;
+  r.choice.method = method;
+  r.choice.resolution = resolution;
+  r.errors[Field::rho] = {l1, l1, l1};
+  r.front_offset_cells = offset;
+  return r;
+}
+
+/// The verdicts of `c` on `runs` and `fits`, as pass / fail in order.
+std::vector<bool> passes(const Case& c, const std::vector<RunRecord>& runs,
+                         const std::vector<Fit>& fits = {}) {
+  std::vector<bool> out;
+  for (const auto& v : check_expectations(c, runs, fits)) out.push_back(v.pass);
+  return out;
+}
+
+TEST(Expectations, EveryBoundFailsOnEachSideItGuardsAndOnlyForTheRunsItSelects) {
+  using V = std::vector<bool>;
+  Case c;
+  c.sweep.method = {"sph", "mfm"};
+  // Order bounds: min and max each fail on their own side, hold at the bound itself.
+  OrderBound order{{{}, Field::rho, Norm::L1}, 0.9, 1.2};
+  order.select.method = "sph";
+  c.expect.order = {order};
+  auto fit = [](const std::string& method, double p) {
+    Fit f;
+    f.choice.method = method;
+    f.field = Field::rho;
+    f.norm = Norm::L1;
+    f.order = p;
+    return f;
+  };
+  EXPECT_EQ(passes(c, {}, {fit("sph", 1.0)}), (V{true, true}));
+  EXPECT_EQ(passes(c, {}, {fit("sph", 0.9)}), (V{true, true}));
+  EXPECT_EQ(passes(c, {}, {fit("sph", 0.89)}), (V{false, true}));
+  EXPECT_EQ(passes(c, {}, {fit("sph", 1.21)}), (V{true, false}));
+  EXPECT_EQ(passes(c, {}, {fit("mfm", 0.1)}), V{});  // not selected: no verdict at all
+  c.expect.order.clear();
+  // Error bounds: at the finest selected resolution unless one is named; a run that is not
+  // ok, or lacks the field, fails rather than passing unmeasured.
+  ErrorBound error;
+  error.select.method = "sph";
+  error.max = 1e-3;
+  c.expect.error = {error};
+  EXPECT_EQ(passes(c, {run_of("sph", 100, 5e-3), run_of("sph", 200, 1e-3)}), V{true});
+  EXPECT_EQ(passes(c, {run_of("sph", 100, 5e-4), run_of("sph", 200, 1.01e-3)}), V{false});
+  EXPECT_EQ(passes(c, {run_of("sph", 200, 5e-4), run_of("mfm", 400, 1)}), V{true});
+  c.expect.error[0].resolution = 100;
+  EXPECT_EQ(passes(c, {run_of("sph", 100, 5e-3), run_of("sph", 200, 1e-4)}), V{false});
+  RunRecord unstable = run_of("sph", 100, 1e-4);
+  unstable.status = Status::unstable;
+  RunRecord no_field = run_of("sph", 100, 1e-4);
+  no_field.errors.clear();
+  EXPECT_EQ(passes(c, {unstable}), V{false});
+  EXPECT_EQ(passes(c, {no_field}), V{false});
+  c.expect.error.clear();
+  // Front bounds: on the magnitude, so a front that lags fails as one that leads does.
+  FrontBound front;
+  front.select.method = "sph";
+  front.max_cells = 1.0;
+  c.expect.front = {front};
+  EXPECT_EQ(passes(c, {run_of("sph", 100, 0, 0.9), run_of("sph", 100, 0, -0.9)}), (V{true, true}));
+  EXPECT_EQ(passes(c, {run_of("sph", 100, 0, 1.1), run_of("sph", 100, 0, -1.1)}),
+            (V{false, false}));
+  EXPECT_EQ(passes(c, {run_of("sph", 100, 0), unstable}), (V{false, false}));  // unmeasured
+  EXPECT_EQ(passes(c, {run_of("mfm", 100, 0, 5.0)}), V{});
+}
+
 }  // namespace
 }  // namespace hydro::verification
