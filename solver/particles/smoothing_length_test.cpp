@@ -139,6 +139,33 @@ TYPED_TEST(SmoothingTest, RandomParticlesSatisfyTheEquationToTolerance) {
   EXPECT_EQ(h, h4);
 }
 
+TYPED_TEST(SmoothingTest, NewtonConvergesQuadratically) {
+  // Near the root Newton squares the relative residual (e' ~ C e^2): tightening the tolerance
+  // from 1e-4 to 1e-12 triples the correct digits, log2(3) < 2 steps, at most 3 while C <= 100.
+  // A slip that leaves Newton converging linearly (a derivative off by a constant factor,
+  // e.g. the support ratio Gamma) needs ln(1e8) / ln(1 / r) >= 8 more steps for any rate r <= 0.1.
+  using K = TypeParam;
+  constexpr int Dim = K::dimension;
+  const std::size_t count = Dim == 1 ? 300 : Dim == 2 ? 600 : 1500;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec<Dim>> x(count);
+  for (auto& p : x)
+    for (int d = 0; d < Dim; ++d) p[d] = u(rng);
+  const double eta = default_eta(K::name, Dim);
+  CellGrid<Dim> grid(periodic_unit_box<Dim>(), GridOptions{});
+  grid.build(x, K::Gamma * eta * std::pow(1.0 / static_cast<double>(count), 1.0 / Dim), 1);
+  auto iterations = [&](double tolerance) {
+    std::vector<double> h(x.size(), 0.0);  // eta times the mean spacing: near the root
+    SmoothingOptions options;
+    options.tolerance = tolerance;
+    return solve_smoothing_lengths<K>(grid, x, h, x.size(), eta, options).iterations;
+  };
+  const double extra = static_cast<double>(iterations(1e-12) - iterations(1e-4)) / count;
+  EXPECT_GT(extra, 0);
+  EXPECT_LE(extra, 3) << "steps per particle from a residual of 1e-4 to 1e-12";
+}
+
 TYPED_TEST(SmoothingTest, DensityJumpOf1000ConvergesEverywhere) {
   using K = TypeParam;
   if constexpr (K::dimension == 1) {
