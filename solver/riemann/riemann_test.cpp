@@ -76,6 +76,18 @@ TEST(ExactRiemann, ReproducesToroTable43) {
   }
 }
 
+TEST(ExactRiemann, NewtonConvergesQuadraticallyFromToroStart) {
+  // From the adaptive start (Toro 9.5.1) p* is within a factor 2, e_0 <= 0.5; Newton squares
+  // the relative error (e' ~ e^2 for f of unit curvature scale), 0.5 -> 0.25 -> 0.06 -> 4e-3
+  // -> 2e-5 -> 2e-10 -> 6e-20, and the iteration stops when a step changes p by less than
+  // 1e-12: at most 7 steps. A slip that leaves it linear (a derivative off by a constant
+  // factor c: rate |1 - 1/c|) needs ln(1e12) / ln(1 / rate) > 7 steps for any rate above 0.02.
+  for (std::size_t i = 0; i < kToro.size(); ++i) {
+    const auto [l, r] = i == 4 ? toro_test5_unrounded() : std::pair{kToro[i].left, kToro[i].right};
+    EXPECT_LE(solve<Exact>(kAir, l, r).iterations, 7) << "Toro test " << i + 1;
+  }
+}
+
 TEST(ExactRiemann, ToroTest2IsNearVacuumWithoutPressureFloor) {
   // Two symmetric rarefactions: the exact p* is the closed form of Toro (4.46),
   // p* = p (1 - (gamma - 1) du / (4 a))^(2 gamma / (gamma - 1)), however small.
