@@ -31,7 +31,11 @@ struct Sources {
     if (k.applies(type == SourceType::radial))
       k.real(radial, {"radial", "radial: magnitude from the box centre, > 0 outwards"});
     if (k.applies(type != SourceType::none))
-      k.choice(integrator, integrator_names, {"integrator", "the source step's integrator"});
+      // Both are exact here: the step holds x, so a(x) is constant and U(t) is quadratic.
+      k.choice(integrator, integrator_names,
+               {"integrator",
+                "the source step's integrator; for these fields both are exact (x is held in "
+                "the step) and the results agree to round-off"});
   }
 };
 
