@@ -42,6 +42,17 @@ Domain<Dim> periodic_unit_box() {
   return domain;
 }
 
+/// Uniformly random points in the periodic unit box (300, 600, 1500 in 1D, 2D, 3D).
+template <int Dim>
+std::vector<Vec<Dim>> random_particles(unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec<Dim>> x(Dim == 1 ? 300 : Dim == 2 ? 600 : 1500);
+  for (auto& p : x)
+    for (int d = 0; d < Dim; ++d) p[d] = u(rng);
+  return x;
+}
+
 /// f(h_i) / eta^nu by brute force with W itself (seed eq. 43), an independent evaluation.
 template <Kernel K>
 double relative_residual(const Domain<K::dimension>& domain,
@@ -112,12 +123,8 @@ TYPED_TEST(SmoothingTest, LatticeGivesTheLatticeRootEverywhere) {
 TYPED_TEST(SmoothingTest, RandomParticlesSatisfyTheEquationToTolerance) {
   using K = TypeParam;
   constexpr int Dim = K::dimension;
-  const std::size_t count = Dim == 1 ? 300 : Dim == 2 ? 600 : 1500;
-  std::mt19937_64 rng(17);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<Vec<Dim>> x(count);
-  for (auto& p : x)
-    for (int d = 0; d < Dim; ++d) p[d] = u(rng);
+  const auto x = random_particles<Dim>(17);
+  const std::size_t count = x.size();
   const auto domain = periodic_unit_box<Dim>();
   const double eta = default_eta(K::name, Dim);
   CellGrid<Dim> grid(domain, GridOptions{});
@@ -146,12 +153,8 @@ TYPED_TEST(SmoothingTest, NewtonConvergesQuadratically) {
   // e.g. the support ratio Gamma) needs ln(1e8) / ln(1 / r) >= 8 more steps for any rate r <= 0.1.
   using K = TypeParam;
   constexpr int Dim = K::dimension;
-  const std::size_t count = Dim == 1 ? 300 : Dim == 2 ? 600 : 1500;
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<Vec<Dim>> x(count);
-  for (auto& p : x)
-    for (int d = 0; d < Dim; ++d) p[d] = u(rng);
+  const auto x = random_particles<Dim>(5);
+  const std::size_t count = x.size();
   const double eta = default_eta(K::name, Dim);
   CellGrid<Dim> grid(periodic_unit_box<Dim>(), GridOptions{});
   grid.build(x, K::Gamma * eta * std::pow(1.0 / static_cast<double>(count), 1.0 / Dim), 1);
@@ -161,7 +164,8 @@ TYPED_TEST(SmoothingTest, NewtonConvergesQuadratically) {
     options.tolerance = tolerance;
     return solve_smoothing_lengths<K>(grid, x, h, x.size(), eta, options).iterations;
   };
-  const double extra = static_cast<double>(iterations(1e-12) - iterations(1e-4)) / count;
+  const double extra =
+      static_cast<double>(iterations(1e-12) - iterations(1e-4)) / static_cast<double>(count);
   EXPECT_GT(extra, 0);
   EXPECT_LE(extra, 3) << "steps per particle from a residual of 1e-4 to 1e-12";
 }
