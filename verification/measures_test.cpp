@@ -128,13 +128,16 @@ TEST(Fits, RecoverKnownSlope) {
   const LineFit f = fit_line(x, y);
   EXPECT_NEAR(f.slope, 1.75, 1e-12);
   EXPECT_LT(f.slope_stderr, 1e-10);
-  // Perturbed by +-d alternately: the slope error of least squares on 4 equispaced points
-  // (x spacing 1) is at most sum |x_i - mean| d / sum (x_i - mean)^2 = 4 d / 5.
+  // Perturbed by e = (-d, d, -d, d): with x - mean = (-1.5, -0.5, 0.5, 1.5) and Sxx = 5 the
+  // slope moves by sum (x - mean) e / Sxx = 2 d / 5 and the intercept by 1.8 d, leaving
+  // residuals (-0.4, 1.2, -1.2, 0.4) d; the slope's standard error is
+  // sqrt(SSR / (n - 2) / Sxx) = sqrt(3.2 d^2 / 2 / 5) = sqrt(0.32) d.
   const double d = 0.01;
   for (std::size_t i = 0; i < y.size(); ++i) y[i] += (i % 2 ? d : -d);
   const LineFit g = fit_line(x, y);
-  EXPECT_LE(std::abs(g.slope - 1.75), 4 * d / 5 + 1e-12);
-  EXPECT_GT(g.slope_stderr, 0.0);
+  EXPECT_NEAR(g.slope, 1.75 + 0.4 * d, 1e-12);
+  EXPECT_NEAR(g.slope_stderr, std::sqrt(0.32) * d, 1e-12);
+  EXPECT_NEAR(g.intercept, 3 + 1.8 * d, 1e-12);
   EXPECT_THROW(fit_line(std::vector<double>{1, 2}, std::vector<double>{1, 2}), Error);
 }
 
