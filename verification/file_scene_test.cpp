@@ -21,14 +21,20 @@
 namespace hydro::verification {
 namespace {
 
-const std::filesystem::path dir = std::filesystem::path(HYDRO_BINARY_DIR) / "file_scene_test";
+/// This test's own folder, created: ctest runs the tests of this file at once, in processes
+/// of their own, and one writing tube.hdf5 while another reads it fails the reader.
+std::filesystem::path dir() {
+  const auto d = std::filesystem::path(HYDRO_BINARY_DIR) / "file_scene_test" /
+                 testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::filesystem::create_directories(d);
+  return d;
+}
 
 /// Writes a 1D SWIFT-style IC with h5py, as SWIFT's makeIC.py scripts do: no densities, no
 /// pressures, specific internal energies; 40 equal-mass particles of a Sod-like tube, dense
 /// on the left (spacing 1/64) and thin on the right (spacing 1/16).
 std::filesystem::path write_swift_ic() {
-  std::filesystem::create_directories(dir);
-  const auto ic = dir / "tube.hdf5", script = dir / "write_ic.py";
+  const auto ic = dir() / "tube.hdf5", script = dir() / "write_ic.py";
   std::ofstream(script) << R"(import sys, h5py, numpy as np
 x = np.concatenate([(np.arange(32) + 0.5) / 64, 0.5 + (np.arange(8) + 0.5) / 16])
 n = len(x)
@@ -55,8 +61,7 @@ with h5py.File(sys.argv[1], "w") as f:
 /// A case of `ic` (path as written in the file) with an exact-riemann reference.
 std::filesystem::path write_case(const std::string& name, const std::string& path,
                                  const std::string& methods = "\"sph\", \"mfm\", \"mfv\"") {
-  std::filesystem::create_directories(dir);
-  const auto file = dir / (name + ".toml");
+  const auto file = dir() / (name + ".toml");
   std::ofstream(file) << "dimension = 1\ngamma = 1.4\nt_end = 0.05\nbox = [1.0]\n"
                          "boundary = \"transmissive\"\n[initial]\ntype = \"file\"\npath = \""
                       << path
@@ -77,7 +82,7 @@ TEST(FileScene, TheFilesParticlesFixTheSceneAndTheResolution) {
   EXPECT_EQ(c.sweep.resolution, std::vector<int>{40});
   bool absolute = false;
   for (const auto& [k, v] : c.resolved)
-    if (k == "initial.path") absolute = v == "\"" + (dir / "tube.hdf5").string() + "\"";
+    if (k == "initial.path") absolute = v == "\"" + (dir() / "tube.hdf5").string() + "\"";
   EXPECT_TRUE(absolute) << "results.json names the file it ran";
   const auto& ref = std::get<reference::ExactRiemannParams>(*c.reference_params);
   EXPECT_DOUBLE_EQ(ref.right->p, 0.2);
@@ -104,8 +109,8 @@ TEST(FileScene, TheFilesParticlesFixTheSceneAndTheResolution) {
                 .find("key 'reference.left': required table missing"),
             std::string::npos);
   // The seed's ASCII particle IC is a file scene too (its rows give pressures).
-  std::ofstream(dir / "four.txt") << "ndim = 1\nnpart = 4\n0.125 0.25 0 1\n0.375 0.25 0 1\n"
-                                     "0.625 0.25 0 0.5\n0.875 0.25 0 0.5\n";
+  std::ofstream(dir() / "four.txt") << "ndim = 1\nnpart = 4\n0.125 0.25 0 1\n0.375 0.25 0 1\n"
+                                       "0.625 0.25 0 0.5\n0.875 0.25 0 0.5\n";
   const Case ascii = load_case(write_case("ascii", "four.txt"));
   ASSERT_TRUE(ascii.scene.particles);
   EXPECT_EQ(ascii.scene.particles->pressures, (std::vector<double>{1, 1, 0.5, 0.5}));
@@ -114,7 +119,7 @@ TEST(FileScene, TheFilesParticlesFixTheSceneAndTheResolution) {
   EXPECT_NE(load_error(write_case("missing", "no-such.hdf5")).find("key 'initial.path'"),
             std::string::npos);
   const auto here = std::filesystem::current_path();
-  std::filesystem::current_path(dir);
+  std::filesystem::current_path(dir());
   EXPECT_NO_THROW(load_case(file, {"initial.path=tube.hdf5"}));
   std::filesystem::current_path(here);
   EXPECT_NE(load_error(file, {"initial.path=tube.hdf5"}).find("no such IC file"),
@@ -152,7 +157,7 @@ TEST(FileScene, AFileOfTheBuiltInParticlesGivesTheBuiltInRuns) {
   const Case sod = load_case(find_case("sod"), {"sweep.resolution=[64]"});
   Snapshot particles = ic::from_scene(sod.scene, 64);
   particles.smoothing_lengths.clear();  // not found yet (0)
-  io::write_snapshot(particles, dir / "sod64.hdf5");
+  io::write_snapshot(particles, dir() / "sod64.hdf5");
   const Case file =
       load_case(write_case("sod64", "sod64.hdf5"),
                 {"t_end=0.2", "reference.right={rho=0.125, p=0.1}", "compare.region=[0.1, 0.9]"});
@@ -182,8 +187,7 @@ TEST(FileScene, AFileOfTheBuiltInParticlesGivesTheBuiltInRuns) {
 // side 2, as a glass from another code) repeated over the box at resolution 6 (2 x 1 copies
 // in a box 1 x 0.5), each copy scaled to its cell, and the scene's state on every particle.
 TEST(FileScene, ATileFileIsAnArrangement) {
-  std::filesystem::create_directories(dir);
-  const auto script = dir / "write_tile.py";
+  const auto script = dir() / "write_tile.py";
   std::ofstream(script) << R"(import sys, h5py, numpy as np
 g = (np.arange(3) + 0.5) * 2 / 3
 x, y = np.meshgrid(g, g, indexing="ij")
@@ -200,9 +204,9 @@ with h5py.File(sys.argv[1], "w") as f:
     p["InternalEnergy"] = np.ones(9)
 )";
   const std::string command =
-      "/usr/bin/python3 " + script.string() + " " + (dir / "tile.hdf5").string();
+      "/usr/bin/python3 " + script.string() + " " + (dir() / "tile.hdf5").string();
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  const auto file = dir / "tiled.toml";
+  const auto file = dir() / "tiled.toml";
   std::ofstream(file)
       << "dimension = 2\ngamma = 1.4\nt_end = 0.01\nbox = [1.0, 0.5]\n"
          "boundary = \"periodic\"\n[initial]\ntype = \"uniform\"\nrho = 2.0\n"
