@@ -22,15 +22,17 @@ double process_cpu_seconds() {
 TEST(ChildProcess, ReturnsWhatTheChildReturnedWithItsCpuTime) {
   const ChildOutcome out = in_child_process(
       [] {
-        while (process_cpu_seconds() < 0.2) {
+        // 0.2 s from the request on: what the child used before it is not the call's.
+        const double start = process_cpu_seconds();
+        while (process_cpu_seconds() - start < 0.2) {
         }
         return std::string("result\0with a zero byte", 23);
       },
       60);
   ASSERT_TRUE(out.bytes) << out.why;
   EXPECT_EQ(*out.bytes, std::string("result\0with a zero byte", 23));
-  // The child's own clock read 0.2 s; rusage counts in microseconds.
-  EXPECT_GE(out.cpu_s, 0.2 - 1e-6);
+  // The call's CPU time includes the child's 0.2 s (both read from the child's clock).
+  EXPECT_GE(out.cpu_s, 0.2 - 1e-9);
 }
 
 TEST(ChildProcess, AChildThatDiesOfASignalIsAReasonNotACrash) {
