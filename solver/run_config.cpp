@@ -33,8 +33,10 @@ void validate(const RunConfig& config) {
 }
 
 Snapshot initial_particles(const RunConfig& config) {
-  if (config.scene.particles) return *config.scene.particles;
-  return ic::from_scene(config.scene, config.choice.resolution);
+  Snapshot s = config.scene.particles ? *config.scene.particles
+                                       : ic::from_scene(config.scene, config.choice.resolution);
+  if (config.scene.heat == Heat::energy) s.pressures.clear();  // particles::InitialHeat takes u
+  return s;
 }
 
 double estimated_elements(const RunConfig& config) {

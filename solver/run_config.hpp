@@ -26,7 +26,8 @@ struct RunConfig {
 void validate(const RunConfig& config);
 
 /// The particles a particle method starts from: scene.particles when the scene has them (an
-/// IC file), else those ic::from_scene places at the point's resolution.
+/// IC file, or hydro run --ic), else those ic::from_scene places at the point's resolution;
+/// with scene.heat = energy without their pressures, so that each keeps its u.
 Snapshot initial_particles(const RunConfig& config);
 
 /// Cells or particles of a run, estimated before it allocates anything: `resolution` along

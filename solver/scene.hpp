@@ -33,6 +33,15 @@ inline constexpr NameTable<Arrangement, 5> arrangement_names{{{"cubic", Arrangem
                                                               {"glass", Arrangement::glass},
                                                               {"file", Arrangement::file}}};
 
+/// What a particle keeps of its state where the kernel density differs from the state's
+/// density at t = 0 (case key `initial.heat`; grid methods start from the states' cell
+/// averages either way): the pressure, so that a contact starts in pressure equilibrium, or the
+/// specific internal energy u = p / ((gamma - 1) rho), as SWIFT's and GADGET's IC files give
+/// it, so that p = (gamma - 1) rho_kernel u is as smooth as the kernel density.
+enum class Heat { pressure, energy };
+inline constexpr NameTable<Heat, 2> heat_names{
+    {{"pressure", Heat::pressure}, {"energy", Heat::energy}}};
+
 /// What the case's scene fixes, independent of the sweep point (case keys: the top level,
 /// [initial] and [sources]).
 struct Scene : Setting {
@@ -42,6 +51,7 @@ struct Scene : Setting {
   InitialCondition initial;
   Sources sources;
   Arrangement arrangement = Arrangement::cubic;  ///< particle methods only
+  Heat heat = Heat::pressure;                    ///< particle methods only
   std::uint64_t seed = 1;  ///< of Arrangement::random and glass (its random start)
   /// Arrangement::file: the tile file as the case gives it (the loader resolves it), and its
   /// particles, read by the loader (ic::tiled repeats them).
@@ -93,6 +103,13 @@ struct Scene : Setting {
               "file's folder (to the working folder in --set)",
               {},
               true});
+    k.choice(heat, heat_names,
+             {"heat",
+              "particle methods: what each particle keeps of its state where the kernel "
+              "density differs from the state's at t = 0: pressure (a contact starts in "
+              "pressure equilibrium) or energy (the specific internal energy p / ((gamma - 1) "
+              "rho), as SWIFT's and GADGET's IC files give it; p then follows the kernel "
+              "density); grid methods ignore it"});
     k.check(arrangement == Arrangement::cubic || !std::holds_alternative<RiemannIC>(initial),
             "arrangement", "riemann places a cubic lattice per state: only \"cubic\" is supported");
     bool periodic = true;

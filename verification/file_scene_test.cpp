@@ -151,36 +151,75 @@ TEST(FileScene, EveryParticleMethodStartsFromTheFilesInternalEnergies) {
   EXPECT_EQ(particle_methods, 3);
 }
 
-// The built-in sod's own particles, written to a file with their pressures: the file scene's
-// runs are the built-in runs, bit for bit (the same final state hash).
+// The built-in sod's own particles, written to a file with their pressures (initial.heat =
+// "pressure"), or as SWIFT's makeIC.py writes them, with u and neither densities nor pressures
+// ("energy"): the file scene's runs are the built-in runs, bit for bit (the same final state
+// hash).
 TEST(FileScene, AFileOfTheBuiltInParticlesGivesTheBuiltInRuns) {
-  const Case sod = load_case(find_case("sod"), {"sweep.resolution=[64]"});
-  Snapshot particles = ic::from_scene(sod.scene, 64);
-  particles.smoothing_lengths.clear();  // not found yet (0)
-  io::write_snapshot(particles, dir() / "sod64.hdf5");
-  const Case file =
-      load_case(write_case("sod64", "sod64.hdf5"),
-                {"t_end=0.2", "reference.right={rho=0.125, p=0.1}", "compare.region=[0.1, 0.9]"});
-  SweepOverrides one;
-  parse_axis_option(one.axes, "--methods", "sph,mfm");
-  parse_axis_option(one.axes, "--kernels", "cubic-spline");
-  parse_axis_option(one.axes, "--eta", "1.2");  // sod sweeps two neighbour numbers
-  parse_axis_option(one.axes, "--riemann", "hllc");
-  parse_axis_option(one.axes, "--limiter", "vanleer");
-  const auto built_in = expand(sod, [&] {
-    SweepOverrides o = one;
-    parse_axis_option(o.axes, "--resolutions", "64");
-    return o;
-  }());
-  const auto from_file = expand(file, one);
-  ASSERT_EQ(built_in.size(), 2u);
-  ASSERT_EQ(from_file.size(), 2u);
-  for (std::size_t k = 0; k < 2; ++k) {
-    const RunRecord a = run_point(sod, built_in[k], run_method, make_reference(sod), 1, false);
-    const RunRecord b = run_point(file, from_file[k], run_method, make_reference(file), 1, false);
-    EXPECT_EQ(a.status, Status::ok);
-    EXPECT_EQ(b.state_hash, a.state_hash) << built_in[k].choice.method;
-    EXPECT_EQ(b.errors.at(Field::rho).L1, a.errors.at(Field::rho).L1);
+  for (const std::string heat : {"pressure", "energy"}) {
+    const Case sod = load_case(find_case("sod"), {"initial.heat=" + heat});
+    Snapshot particles = ic::from_scene(sod.scene, 64);
+    particles.smoothing_lengths.clear();  // not found yet (0)
+    if (heat == "energy") {
+      particles.densities.clear();
+      particles.pressures.clear();
+    }
+    io::write_snapshot(particles, dir() / ("sod64" + heat + ".hdf5"));
+    const Case file =
+        load_case(write_case("sod64", "sod64" + heat + ".hdf5"),
+                  {"t_end=0.2", "reference.right={rho=0.125, p=0.1}", "compare.region=[0.1, 0.9]"});
+    SweepOverrides one;
+    parse_axis_option(one.axes, "--methods", "sph,mfm,mfv");
+    parse_axis_option(one.axes, "--kernels", "cubic-spline");
+    parse_axis_option(one.axes, "--eta", "1.2");  // sod sweeps two neighbour numbers
+    parse_axis_option(one.axes, "--riemann", "hllc");
+    parse_axis_option(one.axes, "--limiter", "vanleer");
+    SweepOverrides at64 = one;
+    parse_axis_option(at64.axes, "--resolutions", "64");
+    const auto built_in = expand(sod, at64), from_file = expand(file, one);
+    ASSERT_EQ(built_in.size(), 3u);
+    ASSERT_EQ(from_file.size(), 3u);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const RunRecord a = run_point(sod, built_in[k], run_method, make_reference(sod), 1, false);
+      const RunRecord b = run_point(file, from_file[k], run_method, make_reference(file), 1, false);
+      EXPECT_EQ(a.status, Status::ok);
+      EXPECT_EQ(b.state_hash, a.state_hash) << heat << " " << built_in[k].choice.method;
+      EXPECT_EQ(b.errors.at(Field::rho).L1, a.errors.at(Field::rho).L1);
+    }
+  }
+}
+
+// initial.heat: at t = 0 each particle keeps its state's pressure ("pressure") or its state's
+// u = p / ((gamma - 1) rho_state) with p = (gamma - 1) rho u at its own kernel density
+// ("energy"), in every particle method; the two differ where the kernel smooths the jump.
+TEST(FileScene, InitialHeatKeepsTheStatesPressureOrItsInternalEnergy) {
+  SweepOverrides at64;  // each particle method once, at resolution 64
+  parse_axis_option(at64.axes, "--methods", "sph,mfm,mfv");
+  parse_axis_option(at64.axes, "--kernels", "cubic-spline");
+  parse_axis_option(at64.axes, "--eta", "1.2");
+  parse_axis_option(at64.axes, "--riemann", "hllc");
+  parse_axis_option(at64.axes, "--limiter", "vanleer");
+  parse_axis_option(at64.axes, "--resolutions", "64");
+  for (const bool energy : {false, true}) {
+    const std::string heat = std::string("initial.heat=") + (energy ? "energy" : "pressure");
+    const Case c = load_case(find_case("sod"), {"t_end=0", heat});
+    const Snapshot ic = ic::from_scene(c.scene, 64);
+    int smoothed = 0, runs = 0;
+    for (const SweepPoint& point : expand(c, at64)) {
+      ++runs;
+      Snapshot s;
+      const RunRecord r = run_point(c, point, run_method, make_reference(c), 1, false, &s);
+      ASSERT_EQ(r.status, Status::ok) << point.choice.method << ": " << r.reason;
+      ASSERT_EQ(s.size(), ic.size());
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        const double state_rho = ic.pressures[i] / (0.4 * ic.internal_energies[i]);
+        if (std::abs(s.densities[i] / state_rho - 1) > 0.01) ++smoothed;
+        const double p = energy ? 0.4 * s.densities[i] * ic.internal_energies[i] : ic.pressures[i];
+        EXPECT_NEAR(s.pressures[i], p, 1e-14 * p) << point.choice.method << " particle " << i;
+      }
+    }
+    EXPECT_EQ(runs, 3);
+    EXPECT_GE(smoothed, 3 * 2) << "the kernel smooths the jump: the heat choice matters there";
   }
 }
 
