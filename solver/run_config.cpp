@@ -34,7 +34,7 @@ void validate(const RunConfig& config) {
 
 Snapshot initial_particles(const RunConfig& config) {
   Snapshot s = config.scene.particles ? *config.scene.particles
-                                       : ic::from_scene(config.scene, config.choice.resolution);
+                                      : ic::from_scene(config.scene, config.choice.resolution);
   if (config.scene.heat == Heat::energy) s.pressures.clear();  // particles::InitialHeat takes u
   return s;
 }
