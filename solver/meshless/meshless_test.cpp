@@ -402,6 +402,56 @@ TEST(Meshless, UniformGasOnLatticeStaysUniform) {
   expect_stays_uniform<CubicSpline<3>>(6);
 }
 
+// Hopkins' cell limiter (eq. 30, beta = 1): after it, every primitive extrapolated by its
+// gradient over the reach, in any direction, lies within the neighbours' range; where the
+// gradient had to shrink, the largest scale that does so is taken (one end is reached); a
+// gradient already within range is kept; a local extremum gets no slope at all.
+TEST(Meshless, CellLimiterKeepsEveryFaceValueWithinTheNeighboursRange) {
+  using Sch = Scheme<2>;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int kept = 0, scaled = 0, flattened = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Sch::GradientSum s;
+    State<2> q;
+    Gradient<2> g, before;
+    for (int c = 0; c < 4; ++c) {
+      q[c] = u(rng);
+      s.lo[c] = q[c] - std::abs(u(rng));
+      s.hi[c] = q[c] + std::abs(u(rng));
+      if (trial % 10 == 0 && c == 0) s.hi[c] = q[c] - 0.1;  // q above every neighbour
+      for (int d = 0; d < 2; ++d) g(c, d) = u(rng);
+    }
+    s.reach = 0.5 + std::abs(u(rng));
+    before = g;
+    Sch::limit_cell(g, q, s);
+    for (int c = 0; c < 4; ++c) {
+      const double extent = g.row(c).norm() * s.reach, scale = std::abs(q[c]) + 1;
+      const double room = std::min(s.hi[c] - q[c], q[c] - s.lo[c]);
+      if (room <= 0) {
+        EXPECT_EQ(g.row(c).norm(), 0.0) << "an extremum: first order";
+        ++flattened;
+        continue;
+      }
+      EXPECT_LE(q[c] + extent, s.hi[c] + 1e-15 * scale);
+      EXPECT_GE(q[c] - extent, s.lo[c] - 1e-15 * scale);
+      // Parallel to the gradient it had, scaled by at most 1.
+      const double alpha = g.row(c).norm() / before.row(c).norm();
+      EXPECT_LE(alpha, 1.0);
+      EXPECT_LT((g.row(c) - alpha * before.row(c)).norm(), 1e-15 * before.row(c).norm());
+      if (alpha < 1) {
+        EXPECT_NEAR(extent, room, 1e-14 * scale) << "the largest scale within range";
+        ++scaled;
+      } else {
+        ++kept;
+      }
+    }
+  }
+  EXPECT_GT(kept, 100);
+  EXPECT_GT(scaled, 100);
+  EXPECT_GT(flattened, 100);
+}
+
 TEST(Meshless, SodConvergesAgainstExactSolution) {
   // A shock problem converges at first order at best (Toro 2009, sect. 16.1); with the
   // contact smeared over ~n^(1/2) particles the L1 order of rho is in [0.5, 1.2].

@@ -15,9 +15,14 @@ inline constexpr NameTable<FaceClosure, 2> face_closure_names{
     {{"none", FaceClosure::none}, {"laplacian", FaceClosure::laplacian}}};
 
 /// Parameters of the meshless schemes mfv and mfm (case keys `meshless.*`; Hopkins 2015).
-/// The slope limiter of MethodChoice::limiter acts on each face first; Hopkins' pairwise
-/// limiter (his appendix B, psi_1 = 1/2, psi_2 = 1/4) then bounds the face values by the pair.
+/// The cell limiter (off by default) scales each particle's gradient first; the slope limiter
+/// of MethodChoice::limiter then acts on each face; Hopkins' pairwise limiter (his appendix B,
+/// psi_1 = 1/2, psi_2 = 1/4) last bounds the face values by the pair.
 struct MeshlessOptions {
+  /// Hopkins 2015's per-particle limiter (his eq. 30 with beta = 1, as GIZMO and SWIFT
+  /// apply it): each primitive's gradient is scaled so that its extrapolation to the farthest
+  /// face stays within the neighbours' range of that primitive.
+  bool cell_limiter = false;
   bool pairwise_limiter = true;
   /// Condition number of the gradient matrix E_i above which particle i falls back to the
   /// SPH-style gradient and face area (GIZMO's CONDITION_NUMBER_DANGER is 1e3).
@@ -33,6 +38,9 @@ struct MeshlessOptions {
 
   template <class K>
   void keys(K& k) {
+    k.boolean(cell_limiter, {"cell_limiter",
+                             "Hopkins' per-particle gradient limiter before sweep.limiter: "
+                             "no face value beyond the neighbours' range (Hopkins 2015, eq. 30)"});
     k.boolean(pairwise_limiter, {"pairwise_limiter",
                                  "Hopkins' pairwise limiter after sweep.limiter "
                                  "(Hopkins 2015, appendix B)"});

@@ -159,6 +159,11 @@ struct Scheme {
     Gradient<Dim> ls = Gradient<Dim>::Zero();   ///< sum_j (W_j - W_i) W_ij (x_j - x_i)^T
     Gradient<Dim> sph = Gradient<Dim>::Zero();  ///< sum_j V_j (W_j - W_i) dW_ij dx^T / r
     double v_sig = 0;
+    /// The cell limiter's: the neighbours' least and greatest primitives, and the distance
+    /// to the farthest face (at h_i / (h_i + h_j) of the way to j).
+    S lo = S::Constant(std::numeric_limits<double>::infinity());
+    S hi = S::Constant(-std::numeric_limits<double>::infinity());
+    double reach = 0;
   };
   struct ForceSum {
     double mass = 0;
@@ -225,6 +230,11 @@ struct Scheme {
     const double closing = (p.v[pr.i] - p.v[pr.j]).dot(pr.dx);  // < 0: the pair approaches
     const double approach = closing < 0 ? -closing / pr.r : 0.0;
     s.v_sig = std::max(s.v_sig, f.c[pr.i] + f.c[pr.j] + 2 * approach);
+    if (options.cell_limiter) {
+      s.lo = s.lo.cwiseMin(f.W[pr.j]);
+      s.hi = s.hi.cwiseMax(f.W[pr.j]);
+      s.reach = std::max(s.reach, pr.r * p.h[pr.i] / (p.h[pr.i] + p.h[pr.j]));
+    }
   }
 
   void end_gradient(P& p, std::size_t i, const GradientSum& s) const {
@@ -241,6 +251,19 @@ struct Scheme {
         break;
     }
     f.v_sig[i] = std::max(s.v_sig, 2 * f.c[i]);
+    if (options.cell_limiter) limit_cell(f.grad[i], f.W[i], s);
+  }
+
+  /// Hopkins 2015's eq. 30 with beta = 1: each row of `grad` scaled by the largest alpha <= 1
+  /// for which q + alpha |grad| reach stays within [lo, hi] (no face value, in any direction,
+  /// beyond the neighbours' range).
+  static void limit_cell(Gradient<Dim>& grad, const S& q, const GradientSum& s) {
+    for (int c = 0; c < Dim + 2; ++c) {
+      const double extent = grad.row(c).norm() * s.reach;
+      if (!(extent > 0)) continue;
+      const double room = std::min(s.hi[c] - q[c], q[c] - s.lo[c]);
+      if (room < extent) grad.row(c) *= std::max(room, 0.0) / extent;
+    }
   }
 
   /// The face closure between the gradient and force passes (face_closure.hpp): solves the
