@@ -149,7 +149,10 @@ foreach(spec "sod|--kernels;all" "sod-2d-particles|")
 endforeach()
 
 # Every case end to end: its [quick] sweep in the default run (label verification), and its
-# full sweep (label full; all finish in about a minute on 2 cores, so ci/test runs them too).
+# full sweep (label full: about a minute or less on 2 cores, so ci/test runs them too; label
+# long for the full sweeps that take minutes, which ci/test leaves out: their quick sweeps
+# check the same bounds).
+set(long_full_sweeps gresho-particles)  # 3 min on 2 cores (350 CPU s)
 file(GLOB case_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)
 foreach(case_file ${case_files})
   get_filename_component(case ${case_file} NAME_WE)
@@ -162,7 +165,11 @@ foreach(case_file ${case_files})
                        ENVIRONMENT OMP_WAIT_POLICY=passive)
   add_test(NAME verify_full_${case}
            COMMAND verify --case ${case_file} --no-report --fresh --out ${PROJECT_BINARY_DIR}/verify-full)
-  set_tests_properties(verify_full_${case} PROPERTIES LABELS full RUN_SERIAL TRUE)
+  set(full_label full)
+  if(case IN_LIST long_full_sweeps)
+    set(full_label long)
+  endif()
+  set_tests_properties(verify_full_${case} PROPERTIES LABELS ${full_label} RUN_SERIAL TRUE)
 endforeach()
 
 # libFuzzer targets of the case loader, --set, the snapshot and ASCII IC readers and hydro riemann.
