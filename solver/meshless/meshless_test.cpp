@@ -402,7 +402,7 @@ TEST(Meshless, UniformGasOnLatticeStaysUniform) {
   expect_stays_uniform<CubicSpline<3>>(6);
 }
 
-// Hopkins' cell limiter (eq. 30, beta = 1): after it, every primitive extrapolated by its
+// Hopkins' cell limiter (beta = 1): after it, every primitive extrapolated by its
 // gradient over the reach, in any direction, lies within the neighbours' range; where the
 // gradient had to shrink, the largest scale that does so is taken (one end is reached); a
 // gradient already within range is kept; a local extremum gets no slope at all.

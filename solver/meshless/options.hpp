@@ -19,8 +19,8 @@ inline constexpr NameTable<FaceClosure, 2> face_closure_names{
 /// of MethodChoice::limiter then acts on each face; Hopkins' pairwise limiter (his appendix B,
 /// psi_1 = 1/2, psi_2 = 1/4) last bounds the face values by the pair.
 struct MeshlessOptions {
-  /// Hopkins 2015's per-particle limiter (his eq. 30 with beta = 1, as GIZMO and SWIFT
-  /// apply it): each primitive's gradient is scaled so that its extrapolation to the farthest
+  /// Hopkins 2015's per-particle (cell-wise) slope limiter with beta = 1, as GIZMO and SWIFT
+  /// apply it: each primitive's gradient is scaled so that its extrapolation to the farthest
   /// face stays within the neighbours' range of that primitive.
   bool cell_limiter = false;
   bool pairwise_limiter = true;
@@ -40,7 +40,7 @@ struct MeshlessOptions {
   void keys(K& k) {
     k.boolean(cell_limiter, {"cell_limiter",
                              "Hopkins' per-particle gradient limiter before sweep.limiter: "
-                             "no face value beyond the neighbours' range (Hopkins 2015, eq. 30)"});
+                             "no face value beyond the neighbours' range (Hopkins 2015)"});
     k.boolean(pairwise_limiter, {"pairwise_limiter",
                                  "Hopkins' pairwise limiter after sweep.limiter "
                                  "(Hopkins 2015, appendix B)"});

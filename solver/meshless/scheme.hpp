@@ -254,8 +254,8 @@ struct Scheme {
     if (options.cell_limiter) limit_cell(f.grad[i], f.W[i], s);
   }
 
-  /// Hopkins 2015's eq. 30 with beta = 1: each row of `grad` scaled by the largest alpha <= 1
-  /// for which q + alpha |grad| reach stays within [lo, hi] (no face value, in any direction,
+  /// Hopkins 2015's cell-wise limiter with beta = 1: each row of `grad` scaled by the largest alpha
+  /// <= 1 for which q + alpha |grad| reach stays within [lo, hi] (no face value, in any direction,
   /// beyond the neighbours' range).
   static void limit_cell(Gradient<Dim>& grad, const S& q, const GradientSum& s) {
     for (int c = 0; c < Dim + 2; ++c) {
