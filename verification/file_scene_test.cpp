@@ -72,6 +72,19 @@ std::filesystem::path write_case(const std::string& name, const std::string& pat
   return file;
 }
 
+/// sod's sweep cut to each particle method once (cubic spline at eta 1.2, where sod sweeps two
+/// neighbour numbers; HLLC, van Leer), at `resolution` if given.
+SweepOverrides each_particle_method_once(int resolution = 0) {
+  SweepOverrides o;
+  parse_axis_option(o.axes, "--methods", "sph,mfm,mfv");
+  parse_axis_option(o.axes, "--kernels", "cubic-spline");
+  parse_axis_option(o.axes, "--eta", "1.2");
+  parse_axis_option(o.axes, "--riemann", "hllc");
+  parse_axis_option(o.axes, "--limiter", "vanleer");
+  if (resolution > 0) parse_axis_option(o.axes, "--resolutions", std::to_string(resolution));
+  return o;
+}
+
 TEST(FileScene, TheFilesParticlesFixTheSceneAndTheResolution) {
   write_swift_ic();
   const Case c = load_case(write_case("tube", "tube.hdf5"));  // beside the case file
@@ -168,14 +181,7 @@ TEST(FileScene, AFileOfTheBuiltInParticlesGivesTheBuiltInRuns) {
     const Case file =
         load_case(write_case("sod64", "sod64" + heat + ".hdf5"),
                   {"t_end=0.2", "reference.right={rho=0.125, p=0.1}", "compare.region=[0.1, 0.9]"});
-    SweepOverrides one;
-    parse_axis_option(one.axes, "--methods", "sph,mfm,mfv");
-    parse_axis_option(one.axes, "--kernels", "cubic-spline");
-    parse_axis_option(one.axes, "--eta", "1.2");  // sod sweeps two neighbour numbers
-    parse_axis_option(one.axes, "--riemann", "hllc");
-    parse_axis_option(one.axes, "--limiter", "vanleer");
-    SweepOverrides at64 = one;
-    parse_axis_option(at64.axes, "--resolutions", "64");
+    const SweepOverrides one = each_particle_method_once(), at64 = each_particle_method_once(64);
     const auto built_in = expand(sod, at64), from_file = expand(file, one);
     ASSERT_EQ(built_in.size(), 3u);
     ASSERT_EQ(from_file.size(), 3u);
@@ -193,13 +199,7 @@ TEST(FileScene, AFileOfTheBuiltInParticlesGivesTheBuiltInRuns) {
 // u = p / ((gamma - 1) rho_state) with p = (gamma - 1) rho u at its own kernel density
 // ("energy"), in every particle method; the two differ where the kernel smooths the jump.
 TEST(FileScene, InitialHeatKeepsTheStatesPressureOrItsInternalEnergy) {
-  SweepOverrides at64;  // each particle method once, at resolution 64
-  parse_axis_option(at64.axes, "--methods", "sph,mfm,mfv");
-  parse_axis_option(at64.axes, "--kernels", "cubic-spline");
-  parse_axis_option(at64.axes, "--eta", "1.2");
-  parse_axis_option(at64.axes, "--riemann", "hllc");
-  parse_axis_option(at64.axes, "--limiter", "vanleer");
-  parse_axis_option(at64.axes, "--resolutions", "64");
+  const SweepOverrides at64 = each_particle_method_once(64);
   for (const bool energy : {false, true}) {
     const std::string heat = std::string("initial.heat=") + (energy ? "energy" : "pressure");
     const Case c = load_case(find_case("sod"), {"t_end=0", heat});
