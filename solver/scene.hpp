@@ -93,7 +93,8 @@ struct Scene : Setting {
     k.choice(arrangement, arrangement_names,
              {"arrangement",
               "particle methods: the particles before the scene's profile (glass: random "
-              "relaxed by ic::glass in a periodic box; file: copies of the tile "
+              "relaxed by ic::glass in a periodic box, riemann: one per state's region; file: "
+              "copies of the tile "
               "initial.arrangement_file); grid methods ignore it"});
     if (k.applies(arrangement == Arrangement::file))
       k.text(arrangement_file,
@@ -110,12 +111,17 @@ struct Scene : Setting {
               "pressure equilibrium) or energy (the specific internal energy p / ((gamma - 1) "
               "rho), as SWIFT's and GADGET's IC files give it; p then follows the kernel "
               "density); grid methods ignore it"});
-    k.check(arrangement == Arrangement::cubic || !std::holds_alternative<RiemannIC>(initial),
-            "arrangement", "riemann places a cubic lattice per state: only \"cubic\" is supported");
+    const auto* riemann = std::get_if<RiemannIC>(&initial);
+    const bool glass_per_state = riemann && !riemann->circular && riemann->smoothing == 0;
+    k.check(!riemann || arrangement == Arrangement::cubic ||
+                (arrangement == Arrangement::glass && glass_per_state),
+            "arrangement",
+            "riemann places a cubic lattice per state, or a glass per state for a sharp planar "
+            "jump: \"cubic\", or \"glass\" with circular = false and smoothing = 0");
     bool periodic = true;
     for (int d = 0; d < dimension; ++d)
       periodic = periodic && boundary[static_cast<std::size_t>(d)][0] == Boundary::periodic;
-    k.check(arrangement != Arrangement::glass || periodic, "arrangement",
+    k.check(arrangement != Arrangement::glass || periodic || riemann, "arrangement",
             "glass is relaxed in a periodic box: needs boundary = \"periodic\" on every axis");
     if (k.applies(arrangement == Arrangement::random || arrangement == Arrangement::glass))
       k.integer(seed, {"seed",

@@ -143,10 +143,21 @@ TEST(CaseFile, ArrangementAndSeedAreValidatedAndShown) {
   EXPECT_NE(load_error(file, {"initial.seed=3"}).find("key 'initial.seed': not used"),
             std::string::npos)
       << load_error(file, {"initial.seed=3"});
-  // Riemann places a cubic lattice per state.
-  EXPECT_EQ(load_error(testdata / "valid.toml", {"initial.arrangement=hexagonal"}),
-            "--set: key 'initial.arrangement': riemann places a cubic lattice per state: only "
-            "\"cubic\" is supported");
+  // Riemann places a cubic lattice per state, or for a sharp planar jump a glass per state
+  // (relaxed in a periodic box of its region: walls along the jump's axis are allowed).
+  const std::string riemann_only =
+      "--set: key 'initial.arrangement': riemann places a cubic lattice per state, or a glass "
+      "per state for a sharp planar jump: \"cubic\", or \"glass\" with circular = false and "
+      "smoothing = 0";
+  EXPECT_EQ(load_error(testdata / "valid.toml", {"initial.arrangement=hexagonal"}), riemann_only);
+  EXPECT_EQ(load_case(testdata / "valid.toml", {"initial.arrangement=glass"}).scene.arrangement,
+            Arrangement::glass);
+  EXPECT_EQ(
+      load_error(testdata / "valid.toml", {"initial.arrangement=glass", "initial.smoothing=2"}),
+      riemann_only);
+  EXPECT_EQ(
+      load_error(testdata / "valid.toml", {"initial.arrangement=glass", "initial.circular=true"}),
+      riemann_only);
 }
 
 /// A 1D uniform-gas case file in the build tree, named `name`, ending with `tail` (its sweep

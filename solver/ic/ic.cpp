@@ -192,7 +192,7 @@ Snapshot random_uniform(int dim, const std::array<double, 3>& box, std::size_t c
 }
 
 Snapshot riemann(int dim, const std::array<double, 3>& box, const RiemannIC& problem,
-                 int resolution, double gamma) {
+                 int resolution, double gamma, std::optional<std::uint64_t> glass_seed) {
   check_common(dim, box, resolution, gamma);
   check_state(problem.left, "left");
   check_state(problem.right, "right");
@@ -223,6 +223,29 @@ Snapshot riemann(int dim, const std::array<double, 3>& box, const RiemannIC& pro
   if (!problem.circular) {
     if (!(problem.x0 > 0 && problem.x0 < box[a]))
       throw Error("initial condition: riemann x0 must lie inside the box");
+    if (glass_seed) {
+      if (problem.smoothing > 0)
+        throw Error("initial condition: riemann with a glass per state needs a sharp jump");
+      // Each side a glass relaxed in a periodic box of its own region, the two stacked at x0
+      // (SWIFT's 3D shock tubes stack glass cubes so): no lattice rows for a planar shock to
+      // compress into an anisotropic lattice, whose x neighbours then pair (docs/3d-2026-12-24.md).
+      for (int side = 0; side < 2; ++side) {
+        const GasState& state = side == 0 ? problem.left : problem.right;
+        std::array<double, 3> region = box;
+        region[a] = side == 0 ? problem.x0 : box[a] - problem.x0;
+        double volume = 1;
+        for (int d = 0; d < dim; ++d) volume *= region[d];
+        const auto count =
+            static_cast<std::size_t>(std::max(1.0, std::round(state.rho * volume / mass)));
+        const Snapshot g = glass(dim, region, count, state, gamma, *glass_seed + side);
+        for (std::size_t i = 0; i < g.size(); ++i) {
+          std::array<double, 3> x = g.coordinates[i];
+          if (side == 1) x[a] += problem.x0;
+          add(s, x, g.masses[i], state, gamma);
+        }
+      }
+      return s;
+    }
     const GasState& denser = problem.left.rho >= problem.right.rho ? problem.left : problem.right;
     std::array<int, 3> unused{1, 1, 1};
     const SmoothedJump jump{problem.left, problem.right,
@@ -460,7 +483,7 @@ Snapshot from_scene(const Scene& scene, int resolution) {
                       " is a grid-only scene (no particles)");
           return Snapshot{};
         } else if constexpr (requires { ic.particles(scene, resolution); }) {
-          // Scene::keys allows only the cubic arrangement for these.
+          // Scene::keys allows only the arrangements these place themselves.
           return ic.particles(scene, resolution);
         } else {
           if constexpr (requires { ic.check_particles(scene); }) ic.check_particles(scene);
@@ -476,8 +499,10 @@ Snapshot from_scene(const Scene& scene, int resolution) {
 
 namespace hydro {
 
-Snapshot RiemannIC::particles(const Setting& s, int resolution) const {
-  return ic::riemann(s.dimension, s.box, *this, resolution, s.gamma);
+Snapshot RiemannIC::particles(const Scene& s, int resolution) const {
+  std::optional<std::uint64_t> glass_seed;
+  if (s.arrangement == Arrangement::glass) glass_seed = s.seed;
+  return ic::riemann(s.dimension, s.box, *this, resolution, s.gamma, glass_seed);
 }
 
 void SedovIC::finish_particles(const Setting& setting, Snapshot& s) const {

@@ -42,9 +42,11 @@ Snapshot random_uniform(int dim, const std::array<double, 3>& box, std::size_t c
 /// spacing of that side from the box face. With `problem.smoothing` > 0 the planar jump is a
 /// logistic step instead, the layers spaced to its density from the box faces inward (their
 /// outer layers where the sharp jump's are). Circular interface: each state's lattice is cut
-/// by the circle (sphere).
+/// by the circle (sphere). With `glass_seed` (planar and sharp only, else Error), each side is
+/// instead a glass (ic::glass, seeds glass_seed and glass_seed + 1) relaxed in a periodic box
+/// of its own region, as many particles as its mass at the common mass, the two stacked at x0.
 Snapshot riemann(int dim, const std::array<double, 3>& box, const RiemannIC& problem,
-                 int resolution, double gamma);
+                 int resolution, double gamma, std::optional<std::uint64_t> glass_seed = {});
 
 /// The particles per axis of a tile (initial.arrangement = "file"): n with N = n^dim; Error
 /// naming `file` for another dimension, a box that is no cube or N no such power.

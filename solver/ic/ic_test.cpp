@@ -5,10 +5,12 @@
 #include <Eigen/Dense>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numbers>
 
 #include "solver/error.hpp"
+#include "solver/ic/relax.hpp"
 #include "solver/kernels/by_name.hpp"
 #include "solver/kernels/kernel_checks.hpp"
 #include "solver/kernels/kernels.hpp"
@@ -131,6 +133,48 @@ TEST(RiemannIc, CircularInterfaceGivesEachParticleTheStateOfItsSideAndTheSphereI
         (dim == 2 ? 2 * std::numbers::pi * r : 4 * std::numbers::pi * r * r) * spacing;
     EXPECT_NEAR(inside_mass, problem.left.rho * volume, problem.left.rho * shell);
   }
+}
+
+TEST(RiemannIc, GlassPerStateIsEachSidesOwnGlassStackedAtTheJumpWithTheCommonMass) {
+  // Sod in a 2D tube: each side ic::glass of its region (seed, seed + 1) with the count that
+  // its mass takes at the denser side's mass (1 / 64)^2, the right one shifted by x0; each
+  // particle its side's state, each side's mass rho V exactly.
+  RiemannIC sod;
+  sod.left = {1.0, {0, 0, 0}, 1.0};
+  sod.right = {0.125, {0, 0, 0}, 0.1};
+  const std::array<double, 3> box{1, 0.5, 1};
+  const int resolution = 64;
+  const double common = std::pow(1.0 / resolution, 2);
+  const Snapshot s = riemann(2, box, sod, resolution, 1.4, 5);
+  std::size_t first = 0;
+  for (int side = 0; side < 2; ++side) {
+    SCOPED_TRACE(side);
+    const GasState& state = side == 0 ? sod.left : sod.right;
+    const double volume = 0.5 * box[1];
+    const auto count = static_cast<std::size_t>(std::round(state.rho * volume / common));
+    const Snapshot g = glass(2, {0.5, box[1], 1}, count, state, 1.4, 5 + side);
+    ASSERT_EQ(g.size(), count);
+    ASSERT_GE(s.size(), first + count);
+    double mass = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::size_t k = first + i;
+      ASSERT_EQ(s.coordinates[k][0], g.coordinates[i][0] + side * sod.x0) << "particle " << k;
+      ASSERT_EQ(s.coordinates[k][1], g.coordinates[i][1]) << "particle " << k;
+      ASSERT_EQ(s.densities[k], state.rho) << "particle " << k;
+      ASSERT_EQ(s.pressures[k], state.p) << "particle " << k;
+      mass += s.masses[k];
+    }
+    // The count rounds to the nearest whole particle: the mass within half a particle's share.
+    EXPECT_NEAR(s.masses[first] / common, 1, 0.5 / static_cast<double>(count));
+    // Each mass rho V / count rounds twice (product, quotient), their sum count - 1 times.
+    const double rounding = static_cast<double>(count + 2) * std::numeric_limits<double>::epsilon();
+    EXPECT_NEAR(mass, state.rho * volume, rounding * state.rho * volume);
+    first += count;
+  }
+  EXPECT_EQ(s.size(), first);
+  // A glass needs the sharp jump: the smoothed one places its layers by the step's density.
+  sod.smoothing = 2;
+  EXPECT_THROW(riemann(2, box, sod, resolution, 1.4, 5), Error);
 }
 
 TEST(RiemannIc, InterfaceDensityIsMonotoneWithoutABlip) {

@@ -1,8 +1,8 @@
 #pragma once
 // Two uniform states separated by a plane x_axis = x0, or by a circle (sphere) of `radius`
 // about the box centre when `circular` (left = inside): shock tubes and their 2D/3D kin.
-// Particles: equal masses, one cubic lattice per state (ic::riemann), optionally with the
-// planar jump smoothed (`smoothing`, which a discrete start from a sharp jump needs to avoid
+// Particles: equal masses, one cubic lattice (or glass) per state (ic::riemann), optionally with
+// the planar jump smoothed (`smoothing`, which a discrete start from a sharp jump needs to avoid
 // the start-up pulse of docs/startup-2026-12-21.md).
 #include <string_view>
 
@@ -11,6 +11,8 @@
 #include "solver/snapshot.hpp"
 
 namespace hydro {
+
+struct Scene;
 
 struct RiemannIC {
   static constexpr std::string_view name = "riemann";
@@ -53,8 +55,9 @@ struct RiemannIC {
     return d2 < radius * radius ? left : right;
   }
 
-  /// Its own equal-mass particles (ic.cpp): the lattices of both states.
-  Snapshot particles(const Setting& s, int resolution) const;
+  /// Its own equal-mass particles (ic.cpp): a lattice per state, or (Scene::arrangement glass,
+  /// planar and sharp) a glass per state.
+  Snapshot particles(const Scene& s, int resolution) const;
 };
 
 }  // namespace hydro
