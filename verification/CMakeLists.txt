@@ -152,7 +152,8 @@ endforeach()
 # full sweep (label full: about a minute or less on 2 cores, so ci/test runs them too; label
 # long for the full sweeps that take minutes, which ci/test leaves out: their quick sweeps
 # check the same bounds).
-set(long_full_sweeps gresho-particles sedov-3d)  # gresho-particles 3 min on 2 cores (350 CPU s), sedov-3d 5 min
+# On 2 cores: gresho-particles 3 min (350 CPU s), sedov-3d 5, noh-3d 5 (480), sod-3d 4 (340).
+set(long_full_sweeps gresho-particles sedov-3d noh-3d sod-3d)
 file(GLOB case_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)
 foreach(case_file ${case_files})
   get_filename_component(case ${case_file} NAME_WE)
