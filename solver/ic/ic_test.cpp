@@ -136,10 +136,11 @@ TEST(RiemannIc, CircularInterfaceGivesEachParticleTheStateOfItsSideAndTheSphereI
 }
 
 TEST(RiemannIc, GlassPerStateIsEachSidesOwnGlassStackedAtTheJumpWithTheCommonMass) {
-  // Sod in a 2D tube: each side ic::glass of its region (seed, seed + 1) with the count that
-  // its mass takes at the denser side's mass (1 / 64)^2, the right one shifted by x0; each
-  // particle its side's state, each side's mass rho V exactly.
+  // Sod in a 2D tube, the jump off the middle: each side ic::glass of its region (seed,
+  // seed + 1) with the count that its mass takes at the denser side's mass (1 / 64)^2, the
+  // right one shifted by x0; each particle its side's state, each side's mass rho V exactly.
   RiemannIC sod;
+  sod.x0 = 0.4;
   sod.left = {1.0, {0, 0, 0}, 1.0};
   sod.right = {0.125, {0, 0, 0}, 0.1};
   const std::array<double, 3> box{1, 0.5, 1};
@@ -150,9 +151,9 @@ TEST(RiemannIc, GlassPerStateIsEachSidesOwnGlassStackedAtTheJumpWithTheCommonMas
   for (int side = 0; side < 2; ++side) {
     SCOPED_TRACE(side);
     const GasState& state = side == 0 ? sod.left : sod.right;
-    const double volume = 0.5 * box[1];
+    const double width = side == 0 ? sod.x0 : box[0] - sod.x0, volume = width * box[1];
     const auto count = static_cast<std::size_t>(std::round(state.rho * volume / common));
-    const Snapshot g = glass(2, {0.5, box[1], 1}, count, state, 1.4, 5 + side);
+    const Snapshot g = glass(2, {width, box[1], 1}, count, state, 1.4, 5 + side);
     ASSERT_EQ(g.size(), count);
     ASSERT_GE(s.size(), first + count);
     double mass = 0;
