@@ -241,7 +241,11 @@ def main():
                             "--out", out], env=ENV, capture_output=True, text=True)
         check(p.returncode == 0, f"verify --case noh --quick exits 0 ({p.returncode})")
         names = sorted(d for d in os.listdir(out) if d.startswith("noh-"))
-        check(names == ["noh-1d", "noh-2d"], f"the family's members ran ({names})")
+        cases = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases")
+        family = sorted(f[:-len(".toml")] for f in os.listdir(cases)
+                        if f.startswith("noh-") and f.endswith(".toml"))
+        check(len(family) >= 2 and names == family,
+              f"the family's members ran ({names}, cases/ has {family})")
         members = []
         for name in names:
             folder = os.path.join(out, name)
