@@ -43,8 +43,8 @@ struct Setup {
     const double spacing = std::pow(1.0 / static_cast<double>(n), 1.0 / Dim);
     H = Kern<Dim>::Gamma * bench_eta<Dim>() * spacing;
     CellGrid<Dim> grid(domain, GridOptions{});
-    reorder(grid.build(x, H, 1), x);
-    grid.build(x, H, 1);
+    reorder(grid.build(x, H), x);
+    grid.build(x, H);
     h.assign(n, bench_eta<Dim>() * spacing);
     solve_smoothing_lengths<Kern<Dim>>(grid, x, h, n, bench_eta<Dim>());
   }
@@ -81,8 +81,8 @@ void Particles_CellBuildAndSort(benchmark::State& state) {
   auto once = [&] {
     x = s.x;  // reuses the capacity: the loop measures the grid, not page faults
     h = s.h;
-    reorder(grid.build(x, s.H, 50), x, h);
-    grid.build(x, s.H, 50);
+    reorder(grid.build(x, s.H), x, h);
+    grid.build(x, s.H);
     benchmark::DoNotOptimize(x.data());
   };
   once();  // first touch of every buffer outside the timing (1e6 runs a single iteration)
@@ -96,7 +96,7 @@ void Particles_NeighbourWalk(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   Setup<Dim> s(n);
   CellGrid<Dim> grid(s.domain, GridOptions{});
-  grid.build(s.x, s.H, 50);
+  grid.build(s.x, s.H);
   std::vector<double> rho(n);
   std::size_t pairs = 0;
   for (auto _ : state) {
@@ -122,7 +122,7 @@ void Particles_ListBuild(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   Setup<Dim> s(n);
   CellGrid<Dim> grid(s.domain, GridOptions{});
-  grid.build(s.x, s.H, 50);
+  grid.build(s.x, s.H);
   std::vector<double> radius(n);
   for (std::size_t i = 0; i < n; ++i) radius[i] = Kern<Dim>::Gamma * s.h[i];
   std::size_t bytes = 0;
@@ -140,7 +140,7 @@ void Particles_ListLoop(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   Setup<Dim> s(n);
   CellGrid<Dim> grid(s.domain, GridOptions{});
-  grid.build(s.x, s.H, 50);
+  grid.build(s.x, s.H);
   std::vector<double> radius(n);
   for (std::size_t i = 0; i < n; ++i) radius[i] = Kern<Dim>::Gamma * s.h[i];
   const NeighbourLists lists = build_lists<Dim>(grid, s.x, radius);
@@ -167,7 +167,7 @@ void Particles_SmoothingSolve(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(1));
   Setup<Dim> s(n);
   CellGrid<Dim> grid(s.domain, GridOptions{});
-  grid.build(s.x, s.H, 50);
+  grid.build(s.x, s.H);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.9, 1.1);
   std::vector<double> start = s.h;

@@ -38,7 +38,7 @@ std::vector<double> sph_densities(const Snapshot& s, double eta, std::vector<dou
   double spacing = 1;
   for (int d = 0; d < Dim; ++d) spacing *= s.box[d];
   spacing = std::pow(spacing / static_cast<double>(s.size()), 1.0 / Dim);
-  grid.build(p.x, K::Gamma * eta * spacing, 1);
+  grid.build(p.x, K::Gamma * eta * spacing);
   particles::solve_smoothing_lengths<K>(grid, p.x, p.h, p.size(), eta);
   if (h_out) *h_out = p.h;
   return particles::density_sum<K>(grid, p.x, p.m, p.h, p.size());

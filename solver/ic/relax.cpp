@@ -210,7 +210,7 @@ class Relaxation {
     std::vector<double> radius(n);
     for (std::size_t i = 0; i < n; ++i) radius[i] = 0.5 * (H_[i] + H_max_) + skin_;
     const double reach = 0.5 * (*std::max_element(H_.begin(), H_.end()) + H_max_) + skin_;
-    if (!grid_built_ || grid_.update(x_, reach)) grid_.build(x_, reach, n_ngb_);
+    if (!grid_built_ || grid_.update(x_, reach)) grid_.build(x_, reach);
     grid_built_ = true;
     const int before = omp_get_max_threads();  // build_lists runs on the default team
     omp_set_num_threads(o_.threads);
@@ -267,7 +267,7 @@ class Relaxation {
   /// mean |error| and records mean and max in the report.
   double measure(RelaxReport& report) {
     const std::size_t n = x_.size();
-    if (grid_.update(x_, grid_.min_cell_width())) grid_.build(x_, grid_.min_cell_width(), n_ngb_);
+    if (grid_.update(x_, grid_.min_cell_width())) grid_.build(x_, grid_.min_cell_width());
     particles::solve_smoothing_lengths<K>(grid_, x_, h_, n, eta_, {}, o_.threads);
     const auto rho = particles::density_sum<K>(grid_, x_, m_, h_, n, o_.threads);
     double mean = 0, most = 0;

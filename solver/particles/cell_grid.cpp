@@ -7,8 +7,7 @@
 namespace hydro::particles {
 
 template <int Dim>
-std::vector<std::size_t> CellGrid<Dim>::build(std::span<const Vec<Dim>> x, double min_cell_size,
-                                              double n_neigh) {
+std::vector<std::size_t> CellGrid<Dim>::build(std::span<const Vec<Dim>> x, double min_cell_size) {
   if (x.size() >= std::numeric_limits<std::uint32_t>::max())
     throw Error("cell grid: more than 2^32 - 1 particles");
   if (!(min_cell_size > 0)) throw Error("cell grid: the minimum cell size must be positive");
@@ -31,39 +30,33 @@ std::vector<std::size_t> CellGrid<Dim>::build(std::span<const Vec<Dim>> x, doubl
       extent[d] = x.empty() ? 0 : hi - lo;
     }
   }
-  // Finest grid with cells >= min_cell_size, then coarsen until the seed's rule holds.
+  // The finest grid with cells >= min_cell_size, at most 8 cells per particle.
   for (int d = 0; d < Dim; ++d) {
     const double n = std::floor(extent[d] / (min_cell_size * (1 + 1e-9)));
     cells_[d] = static_cast<int>(std::clamp(n, 1.0, 1e6));
   }
-  std::vector<std::uint32_t>& cell = cell_of_particle_;  // kept: no page faults per build
-  cell.resize(x.size());
+  std::size_t total = 1;
   while (true) {
-    std::size_t total = 1;
+    total = 1;
     for (int d = 0; d < Dim; ++d) {
       size_[d] = extent[d] > 0 ? extent[d] / cells_[d] : min_cell_size;
       inverse_size_[d] = 1 / size_[d];
       total *= static_cast<std::size_t>(cells_[d]);
     }
-    if (total > 8 * x.size() + 64) {  // never more cells than particles warrant
-      for (int d = 0; d < Dim; ++d) cells_[d] = std::max(1, cells_[d] / 2);
-      continue;
-    }
-    start_.assign(total + 1, 0);
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      std::size_t c = 0;
-      for (int d = Dim - 1; d >= 0; --d)
-        c = c * static_cast<std::size_t>(cells_[d]) + static_cast<std::size_t>(cell_of(x[i], d));
-      cell[i] = static_cast<std::uint32_t>(c);
-      ++start_[c + 1];
-    }
-    for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
-    bool coarsest = true;
-    for (int d = 0; d < Dim; ++d) coarsest = coarsest && cells_[d] == 1;
-    if (coarsest || rule_holds(options_.min_parts_factor * n_neigh)) break;
-    for (int d = 0; d < Dim; ++d)
-      cells_[d] = std::max(1, std::min(cells_[d] - 1, static_cast<int>(0.8 * cells_[d])));
+    if (total <= 8 * x.size() + 64) break;
+    for (int d = 0; d < Dim; ++d) cells_[d] = std::max(1, cells_[d] / 2);
   }
+  std::vector<std::uint32_t>& cell = cell_of_particle_;  // kept: no page faults per build
+  cell.resize(x.size());
+  start_.assign(total + 1, 0);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    std::size_t c = 0;
+    for (int d = Dim - 1; d >= 0; --d)
+      c = c * static_cast<std::size_t>(cells_[d]) + static_cast<std::size_t>(cell_of(x[i], d));
+    cell[i] = static_cast<std::uint32_t>(c);
+    ++start_[c + 1];
+  }
+  for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
   // Counting sort, stable in the old index.
   std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
   index_.resize(x.size());
@@ -73,44 +66,6 @@ std::vector<std::size_t> CellGrid<Dim>::build(std::span<const Vec<Dim>> x, doubl
   std::vector<std::size_t> order(index_.begin(), index_.end());
   moved_ = 0;
   return order;
-}
-
-template <int Dim>
-bool CellGrid<Dim>::rule_holds(double needed) const {
-  const std::size_t total = start_.size() - 1;
-  for (std::size_t c = 0; c < total; ++c) {
-    if (start_[c + 1] == start_[c]) continue;  // the rule concerns occupied cells
-    std::array<int, Dim> centre, lo, count;
-    std::size_t rest = c;
-    for (int d = 0; d < Dim; ++d) {
-      centre[d] = static_cast<int>(rest % static_cast<std::size_t>(cells_[d]));
-      rest /= static_cast<std::size_t>(cells_[d]);
-      if (domain_.periodic[d] && cells_[d] <= 3) {
-        lo[d] = 0;
-        count[d] = cells_[d];
-      } else if (domain_.periodic[d]) {
-        lo[d] = centre[d] - 1 + cells_[d];
-        count[d] = 3;
-      } else {
-        lo[d] = std::max(0, centre[d] - 1);
-        count[d] = std::min(cells_[d] - 1, centre[d] + 1) - lo[d] + 1;
-      }
-    }
-    std::size_t held = 0;
-    std::array<int, Dim> k{};
-    while (true) {
-      std::size_t cc = 0;
-      for (int d = Dim - 1; d >= 0; --d)
-        cc = cc * static_cast<std::size_t>(cells_[d]) +
-             static_cast<std::size_t>((lo[d] + k[d]) % cells_[d]);
-      held += start_[cc + 1] - start_[cc];
-      int d = 0;
-      while (d < Dim && ++k[d] == count[d]) k[d++] = 0;
-      if (d == Dim) break;
-    }
-    if (static_cast<double>(held) < needed) return false;
-  }
-  return true;
 }
 
 template <int Dim>

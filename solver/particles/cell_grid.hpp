@@ -1,10 +1,13 @@
 #pragma once
-// The uniform cell grid of the seed's section 6.1: equal cells at least as large as the
-// largest search radius, coarsened until every occupied cell with its neighbours holds at
-// least CELL_MIN_PARTS_IN_NEIGHBOURHOOD_FACT x N_neigh particles; particles are binned by a
-// counting sort (callers may permute their arrays into that order for memory locality). The sort is
-// redone only when particles moved more than a fraction of a cell since the last one; until
-// then queries widen their stencil by the largest displacement, so results stay exact.
+// The uniform cell grid of the seed's section 6.1: equal cells, as wide as the caller asks
+// (the driver: a typical support, not the largest), at most 8 per particle; a query of any
+// radius visits the cells its ball overlaps. The seed also coarsens the grid until every
+// cell with its neighbours holds 2 N_neigh particles, for its h iteration's candidates; our
+// h solve widens its own search, and that rule made one sparse region (Sedov's hot centre)
+// coarsen the whole grid. Particles are binned by a counting sort (callers may permute
+// their arrays into that order for memory locality). The sort is redone only when particles
+// moved more than a fraction of a cell since the last one; until then queries widen their
+// stencil by the largest displacement, so results stay exact.
 // Periodic axes use the minimum image.
 #include <algorithm>
 #include <array>
@@ -49,9 +52,6 @@ struct Domain {
 };
 
 struct GridOptions {
-  /// The seed's CELL_MIN_PARTS_IN_NEIGHBOURHOOD_FACT: every occupied cell and its 3^Dim
-  /// neighbours hold at least this many times N_neigh particles.
-  double min_parts_factor = 2.0;
   /// Re-sort when some particle moved farther than this fraction of a cell since the last sort.
   double resort_fraction = 0.25;
 };
@@ -61,13 +61,13 @@ class CellGrid {
  public:
   CellGrid(Domain<Dim> domain, GridOptions options) : domain_(domain), options_(options) {}
 
-  /// Bins positions `x` into cells at least `min_cell_size` wide (the largest support or
-  /// search radius), coarsened until the seed's rule holds for `n_neigh`. Returns the
+  /// Bins positions `x` into the finest cells at least `min_cell_size` wide with at most 8
+  /// cells per particle (plus 64). Returns the
   /// permutation into cell order (new index i takes old index order[i]). Queries work on the
   /// arrays as they are; for memory locality a caller may permute its arrays by the returned
   /// order (Particles::reorder) and then build again (the second build finds the particles
   /// in cell order, so its index runs are contiguous).
-  std::vector<std::size_t> build(std::span<const Vec<Dim>> x, double min_cell_size, double n_neigh);
+  std::vector<std::size_t> build(std::span<const Vec<Dim>> x, double min_cell_size);
 
   /// Records how far the particles moved since the last build (arrays in the same order as
   /// at that build). True when a rebuild is due: a move beyond the resort fraction,
@@ -151,7 +151,6 @@ class CellGrid {
       }
     }
   }
-  bool rule_holds(double needed) const;
 
   Domain<Dim> domain_;
   GridOptions options_;

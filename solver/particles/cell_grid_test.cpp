@@ -26,14 +26,14 @@ std::vector<std::vector<std::uint32_t>> brute_force(const Domain<Dim>& domain,
 /// The grid's neighbour sets equal brute force exactly, for every particle.
 template <int Dim>
 void expect_exact(const Domain<Dim>& domain, std::vector<Vec<Dim>> x, std::vector<double> radius,
-                  double cell, double n_neigh) {
+                  double cell) {
   CellGrid<Dim> grid(domain, GridOptions{});
   // As given, then permuted into cell order (the locality sort) and binned again.
   for (bool sorted : {false, true}) {
-    const auto order = grid.build(x, cell, n_neigh);
+    const auto order = grid.build(x, cell);
     if (sorted) {
       reorder(order, x, radius);
-      grid.build(x, cell, n_neigh);
+      grid.build(x, cell);
     }
     const auto expected = brute_force(domain, x, radius);
     const NeighbourLists lists = build_lists<Dim>(grid, x, radius);
@@ -96,10 +96,10 @@ TYPED_TEST(CellGridTest, RandomParticlesWithStronglyVaryingRadiiMatchBruteForce)
     Domain<Dim> domain{box, {}};
     domain.periodic.fill(periodic);
     SCOPED_TRACE(periodic ? "periodic" : "open");
-    // Cells sized by the largest radius (the default), and cells smaller than most radii
-    // (queries then widen their stencil).
-    expect_exact<Dim>(domain, x, radius, largest, 10);
-    expect_exact<Dim>(domain, x, radius, 0.3 * largest, 10);
+    // Cells sized by the largest radius, and cells smaller than most radii (queries then
+    // widen their stencil; the driver sizes cells by the median support).
+    expect_exact<Dim>(domain, x, radius, largest);
+    expect_exact<Dim>(domain, x, radius, 0.3 * largest);
   }
 }
 
@@ -111,7 +111,7 @@ TYPED_TEST(CellGridTest, MixedPeriodicAxesMatchBruteForce) {
     const std::vector<double> radius(x.size(), 0.2);
     Domain<Dim> domain{box, {}};
     domain.periodic[0] = true;
-    expect_exact<Dim>(domain, x, radius, 0.2, 10);
+    expect_exact<Dim>(domain, x, radius, 0.2);
   }
 }
 
@@ -136,7 +136,7 @@ TYPED_TEST(CellGridTest, ParticlesExactlyOnCellFacesMatchBruteForce) {
     domain.periodic.fill(periodic);
     for (double radius : {1.0 / per_axis, 2.0 / per_axis, 1.5 / per_axis}) {
       SCOPED_TRACE(radius);
-      expect_exact<Dim>(domain, x, std::vector<double>(x.size(), radius), 1.0 / per_axis, 1);
+      expect_exact<Dim>(domain, x, std::vector<double>(x.size(), radius), 1.0 / per_axis);
     }
   }
 }
@@ -148,7 +148,7 @@ TYPED_TEST(CellGridTest, QueriesStayExactAfterSmallMovesWithoutResort) {
   Domain<Dim> domain{box, {}};
   domain.periodic.fill(true);
   CellGrid<Dim> grid(domain, GridOptions{});
-  grid.build(x, 0.2, 10);
+  grid.build(x, 0.2);
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(-0.02, 0.02);
   for (auto& p : x) {
@@ -166,93 +166,6 @@ TYPED_TEST(CellGridTest, QueriesStayExactAfterSmallMovesWithoutResort) {
   }
   for (auto& p : x) p[0] = domain.wrap(p + Vec<Dim>::Constant(0.1))[0];
   EXPECT_TRUE(grid.update(x, 0.2));  // moved half a cell: resort due
-}
-
-TYPED_TEST(CellGridTest, CoarsensUntilEveryNeighbourhoodHoldsEnoughParticles) {
-  constexpr int Dim = TypeParam::value;
-  const Vec<Dim> box = Vec<Dim>::Ones();
-  const auto x = random_positions<Dim>(2000, box, 1);
-  Domain<Dim> domain{box, {}};
-  domain.periodic.fill(true);
-  const double n_neigh = 40, factor = 2;
-  CellGrid<Dim> grid(domain, GridOptions{factor, 0.25});
-  grid.build(x, 0.01, n_neigh);
-  const auto& sorted = x;
-  // Count directly, per occupied cell, the particles in its 3^Dim block.
-  const Vec<Dim> size = grid.cell_size();
-  const auto cells = grid.cells();
-  for (const auto& p : sorted) {
-    std::size_t held = 0;
-    for (const auto& q : sorted) {
-      bool inside = true;
-      for (int d = 0; d < Dim; ++d) {
-        const int a = std::min(int(p[d] / size[d]), cells[d] - 1);
-        const int b = std::min(int(q[d] / size[d]), cells[d] - 1);
-        const int diff = std::abs(a - b);
-        inside = inside && (diff <= 1 || diff == cells[d] - 1 || cells[d] <= 3);
-      }
-      held += inside;
-    }
-    ASSERT_GE(double(held), factor * n_neigh) << p.transpose();
-  }
-  EXPECT_GE(grid.min_cell_width(), 0.01);
-}
-
-/// Fewest particles in the 3^Dim block of an occupied cell of `grid`, counted directly from
-/// the positions (cells clamped at the open axes' ends, wrapped on periodic ones).
-template <int Dim>
-std::size_t fewest_in_a_neighbourhood(const CellGrid<Dim>& grid, const Domain<Dim>& domain,
-                                      const std::vector<Vec<Dim>>& x) {
-  const Vec<Dim> size = grid.cell_size();
-  const auto cells = grid.cells();
-  Vec<Dim> origin = Vec<Dim>::Zero();  // the bounding box's corner on open axes
-  for (int d = 0; d < Dim; ++d)
-    if (!domain.periodic[d]) {
-      origin[d] = x[0][d];
-      for (const auto& p : x) origin[d] = std::min(origin[d], p[d]);
-    }
-  auto cell = [&](const Vec<Dim>& p, int d) {
-    return std::clamp(int(std::floor((p[d] - origin[d]) / size[d])), 0, cells[d] - 1);
-  };
-  std::size_t fewest = x.size();
-  for (const auto& p : x) {
-    std::size_t held = 0;
-    for (const auto& q : x) {
-      bool inside = true;
-      for (int d = 0; d < Dim; ++d) {
-        const int diff = std::abs(cell(p, d) - cell(q, d));
-        const bool wraps = domain.periodic[d] && (diff == cells[d] - 1 || cells[d] <= 3);
-        inside = inside && (diff <= 1 || wraps);
-      }
-      held += inside;
-    }
-    fewest = std::min(fewest, held);
-  }
-  return fewest;
-}
-
-TYPED_TEST(CellGridTest, KeepsTheFinestGridWhoseNeighbourhoodsHoldEnough) {
-  // The rule is exact in both directions: asked for exactly the fewest particles that the
-  // finest grid's blocks hold, the grid keeps its finest cells; asked for any more (half a
-  // particle), it coarsens. A block miscounted at an open edge or a periodic seam fails one
-  // of the two.
-  constexpr int Dim = TypeParam::value;
-  const Vec<Dim> box = Vec<Dim>::Ones();
-  const auto x = random_positions<Dim>(Dim == 1 ? 300 : 2000, box, 11);
-  for (bool periodic : {false, true}) {
-    SCOPED_TRACE(periodic ? "periodic" : "open");
-    Domain<Dim> domain{box, {}};
-    domain.periodic.fill(periodic);
-    CellGrid<Dim> grid(domain, GridOptions{1.0, 0.25});
-    grid.build(x, 0.1, 0);  // no particles asked for: the finest grid
-    const auto finest = grid.cells();
-    ASSERT_GE(finest[0], 4) << "cells wide enough to have an interior";
-    const std::size_t fewest = fewest_in_a_neighbourhood(grid, domain, x);
-    grid.build(x, 0.1, double(fewest));
-    EXPECT_EQ(grid.cells(), finest);
-    grid.build(x, 0.1, double(fewest) + 0.5);
-    for (int d = 0; d < Dim; ++d) EXPECT_LT(grid.cells()[d], finest[d]) << "axis " << d;
-  }
 }
 
 }  // namespace

@@ -507,33 +507,48 @@ requires(K::dimension == Dim) class Driver {
   /// The grid search: makes the ghosts of the walls (dropped and re-created), bins all
   /// particles (re-sorting the real ones into cell order every `resort_interval` searches,
   /// for memory locality), solves the smoothing lengths over the grid, copies them to the
-  /// ghosts and lists every pair within max(R_i, R_j), R = (1 + skin) H.
+  /// ghosts and lists every pair within max(R_i, R_j), R = (1 + skin) H. The cells are as
+  /// wide as the median support, not the largest: in Sedov's hot centre the supports grow
+  /// four-fold, and cells sized by them made every particle test a tenth of the domain.
   void search(P& p) {
     p.resize(real_);
-    double H = largest_support(p);
-    if (!(H > 0)) H = initial_support(p);
+    const double fallback = initial_support(p);  // where h is not set yet
+    auto support = [&](std::size_t i) { return p.h[i] > 0 ? K::Gamma * p.h[i] : fallback; };
+    std::vector<double> H(real_);
+    for (std::size_t i = 0; i < real_; ++i) H[i] = support(i);
+    const double cell = cell_size(0.625 * (1 + skin_) * median(H));
     if (searches_++ % resort_interval == 0) {
-      p.reorder(grid_.build(p.x, cell_size(H), n_neigh_));
+      p.reorder(grid_.build(p.x, cell));
       built_ = false;
     }
-    // Ghosts deep enough for every support and the lists' reuse: grow the depth and redo
-    // when h outgrew it.
-    depth_ = std::max(depth_, (1.25 + skin_) * H);
+    // Ghosts for every pair within the supports grown by a quarter and the skin; when some
+    // solved support outgrows them, again from the solved ones.
+    std::vector<double> ghost_reach(real_);
+    for (std::size_t i = 0; i < real_; ++i) ghost_reach[i] = (1.25 + skin_) * support(i);
     for (int attempt = 0;; ++attempt) {
-      if (has_walls_) ghosts_ = make_ghosts(p, real_, walls_, depth_);
-      if (has_walls_ || !built_ || grid_.update(p.x, cell_size(H))) {
-        grid_.build(p.x, cell_size(H), n_neigh_);
+      if (has_walls_) ghosts_ = make_ghosts(p, real_, walls_, std::span<const double>(ghost_reach));
+      if (has_walls_ || !built_ || grid_.update(p.x, cell)) {
+        grid_.build(p.x, cell);
         built_ = true;
       }
       solve_smoothing_lengths<K>(grid_, std::span<const Vec<Dim>>(p.x), std::span<double>(p.h),
                                  real_, options_.eta, options_.smoothing, options_.threads);
-      H = largest_support(p);
-      if (!has_walls_ || H <= depth_ || attempt == 2) break;
-      depth_ = (1.25 + skin_) * H;
+      bool covered = true;
+      for (std::size_t i = 0; i < real_; ++i)
+        if ((1 + skin_) * K::Gamma * p.h[i] > ghost_reach[i]) {
+          covered = false;
+          ghost_reach[i] = (1.25 + skin_) * K::Gamma * p.h[i];
+        }
+      if (!has_walls_ || covered) break;
+      if (attempt == 4)
+        throw NumericalFailure("the smoothing lengths keep outgrowing the walls' ghost layer");
     }
     refresh(p);
     std::vector<double> radius(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) radius[i] = (1 + skin_) * K::Gamma * p.h[i];
+    // A ghost farther outside the box than its radius lists no real particle: no query.
+    for (std::size_t g = real_; g < p.size(); ++g)
+      if (outside_box(p.x[g]) >= radius[g]) radius[g] = 0;
     {
       // build_lists opens its parallel regions with the default team size; hold it to the
       // run's thread count (an idle second thread costs a scheduler wake-up per region).
@@ -546,6 +561,23 @@ requires(K::dimension == Dim) class Driver {
     x_listed_.assign(p.x.begin(), p.x.begin() + static_cast<long>(real_));
     listed_ = true;
     measure_lists(p);
+  }
+
+  /// Distance from x to the box [0, box] (0 inside).
+  double outside_box(const Vec<Dim>& x) const {
+    double d2 = 0;
+    for (int a = 0; a < Dim; ++a) {
+      const double beyond = std::max({0.0, -x[a], x[a] - walls_.box[a]});
+      d2 += beyond * beyond;
+    }
+    return std::sqrt(d2);
+  }
+
+  static double median(std::vector<double> v) {
+    if (v.empty()) return 0;
+    const auto mid = v.begin() + static_cast<long>(v.size() / 2);
+    std::nth_element(v.begin(), mid, v.end());
+    return *mid;
   }
 
   /// r2_[k]: the squared separation of the real particles' list entry k, now.
@@ -561,10 +593,10 @@ requires(K::dimension == Dim) class Driver {
 
   /// The smoothing lengths from the last lists, if they still hold every neighbourhood: a
   /// pair now within max(H_i, H_j) was within max(H_i, H_j) + 2 d at the search (d the
-  /// largest displacement since), so inside max(R_i, R_j) while every H_i + 2 d <= R_i; and
-  /// a wall ghost is needed only for a particle within the largest H of the wall, which
-  /// had its ghost while that H + d stays within the ghosts' depth. False (h perhaps
-  /// changed, still a fine start) when not.
+  /// largest displacement since), so inside max(R_i, R_j) while every H_i + 2 d <= R_i (a
+  /// ghost moves with its particle and has its H and R, so the ghosts made for pairs within
+  /// max(R_i, R_j) still hold every such pair). False (h perhaps changed, still a fine
+  /// start) when not.
   bool reuse_lists(P& p) {
     double d2 = 0;
     for (std::size_t i = 0; i < real_; ++i)
@@ -582,15 +614,8 @@ requires(K::dimension == Dim) class Driver {
                                     reach, std::span<double>(p.h), real_, options_.eta,
                                     options_.smoothing, options_.threads))
       return false;
-    if (has_walls_ && largest_support(p) + d > depth_) return false;
     refresh(p);
     return true;
-  }
-
-  double largest_support(const P& p) const {
-    double h = 0;
-    for (std::size_t i = 0; i < real_; ++i) h = std::max(h, p.h[i]);
-    return K::Gamma * h;
   }
 
   /// Gamma eta times the mean spacing of the particles' bounding box (periodic axes: the box).
@@ -640,7 +665,6 @@ requires(K::dimension == Dim) class Driver {
   std::size_t real_;
   double skin_;
   GhostMap<Dim> ghosts_;
-  double depth_ = 0;
   long searches_ = 0;
   bool listed_ = false;   ///< lists_ hold a search's pairs
   NeighbourLists lists_;  ///< pairs within max(R_i, R_j) at the last search, self included

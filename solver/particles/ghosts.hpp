@@ -1,12 +1,14 @@
 #pragma once
-// Walls through ghost particles: a particle within `depth` of a reflective or transmissive
-// face is mirrored across it (position x -> 2 x_wall - x; the normal velocity reversed for
-// reflective, copied for transmissive; every other field copied). Ghosts of ghosts fill the
-// corners where two walls meet. Periodic axes need no ghosts (minimum image), so a fully
-// periodic box creates none.
+// Walls through ghost particles: a particle near a reflective or transmissive face (within
+// reach of a pair across it: make_ghosts) is mirrored across it (position x -> 2 x_wall - x; the
+// normal velocity reversed for reflective, copied for transmissive; every other field copied).
+// Ghosts of ghosts fill the corners where two walls meet. Periodic axes need no ghosts (minimum
+// image), so a fully periodic box creates none.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -62,14 +64,22 @@ void mirror_fields(F& fields, std::size_t g, int d, bool reflect) {
 }
 
 /// Drops any previous ghosts (particles at and beyond `real_count`) and appends the ghosts
-/// of every wall: one per particle (real or a ghost of an earlier axis) within `depth` of a
-/// wall face. Throws Error when a periodic side faces a wall.
+/// that a pair within max(reach_i, reach_j) can need, reach_i given for every real particle
+/// (a ghost has its origin's). The image of j across a face lies at least d_i + d_j from a
+/// real particle i (d the distances to the face), so j is mirrored across a face only when
+/// d_j < max(reach_j, D), D = max_i (reach_i - d_i) over the real particles: a thin layer where
+/// the supports near the face are small, however large they are elsewhere. Ghosts of ghosts
+/// (an earlier axis's) fill the corners by the same rule. Throws Error when a periodic side
+/// faces a wall.
 template <int Dim, FieldBlock F>
 GhostMap<Dim> make_ghosts(Particles<Dim, F>& p, std::size_t real_count, const Walls<Dim>& walls,
-                          double depth) {
+                          std::span<const double> reach) {
   GhostMap<Dim> map;
   map.real_count = real_count;
   p.resize(real_count);
+  if (reach.size() != real_count) throw Error("ghosts: one reach per real particle is needed");
+  // Rounding margin on the distance bound d_i + d_j (positions of order the box).
+  const double margin = 1e-9 * (1 + walls.box.maxCoeff());
   for (int d = 0; d < Dim; ++d) {
     if ((walls.side[d][0] == Boundary::periodic) != (walls.side[d][1] == Boundary::periodic))
       throw Error("boundary of axis " + std::to_string(d) +
@@ -79,17 +89,17 @@ GhostMap<Dim> make_ghosts(Particles<Dim, F>& p, std::size_t real_count, const Wa
     for (int s = 0; s < 2; ++s) {
       const double face = s == 0 ? 0.0 : walls.box[d];
       const bool reflect = walls.side[d][s] == Boundary::reflective;
+      double deepest = 0;  // D of the face
+      for (std::size_t i = 0; i < real_count; ++i)
+        deepest = std::max(deepest, reach[i] - std::abs(p.x[i][d] - face));
       for (std::size_t i = 0; i < existing; ++i) {
-        if (std::abs(p.x[i][d] - face) >= depth) continue;
+        const std::size_t from = i < real_count ? i : map.origin[i - real_count];
+        if (std::abs(p.x[i][d] - face) >= std::max(reach[from], deepest) + margin) continue;
         const std::size_t g = p.size();
         p.resize(g + 1);
         p.copy(g, i);
         std::array<std::uint8_t, Dim> m{};
-        std::size_t from = i;
-        if (i >= real_count) {
-          m = map.mirror[i - real_count];
-          from = map.origin[i - real_count];
-        }
+        if (i >= real_count) m = map.mirror[i - real_count];
         m[d] = static_cast<std::uint8_t>((s == 0 ? 1 : 2) | (reflect ? 4 : 0));
         p.x[g][d] = 2 * face - p.x[i][d];
         if (reflect) p.v[g][d] = -p.v[i][d];

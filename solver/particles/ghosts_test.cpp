@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <random>
+
 #include "solver/kernels/by_name.hpp"
 #include "solver/kernels/kernels.hpp"
 #include "solver/particles/cell_grid.hpp"
@@ -45,11 +48,11 @@ std::vector<double> densities(Particles<K::dimension>& p, const Walls<K::dimensi
   constexpr int Dim = K::dimension;
   const std::size_t real = p.size();
   const double depth = 1.5 * K::Gamma * eta / n;  // beyond every support radius here
-  if (with_ghosts) make_ghosts(p, real, walls, depth);
+  if (with_ghosts) make_ghosts(p, real, walls, std::vector<double>(real, depth));
   Domain<Dim> domain{walls.box, {}};
   for (int d = 0; d < Dim; ++d) domain.periodic[d] = walls.periodic(d);
   CellGrid<Dim> grid(domain, GridOptions{});
-  grid.build(p.x, K::Gamma * eta / n, 1);
+  grid.build(p.x, K::Gamma * eta / n);
   std::fill(p.h.begin(), p.h.end(), eta / n);
   solve_smoothing_lengths<K>(grid, p.x, p.h, real, eta);
   if (with_ghosts) {
@@ -96,7 +99,7 @@ TEST(Ghosts, MirrorVelocityByKindAndFollowTheirOrigin) {
     Walls<2> walls;
     walls.side[0] = {kind, Boundary::transmissive};
     walls.side[1] = {Boundary::periodic, Boundary::periodic};
-    const auto map = make_ghosts(p, 1, walls, 0.1);
+    const auto map = make_ghosts(p, 1, walls, std::vector<double>{0.1});
     ASSERT_EQ(p.size(), 2u);  // only the low x face is within depth
     EXPECT_EQ(map.origin[0], 0u);
     EXPECT_EQ(p.x[1], Vec<2>(-0.05, 0.5));
@@ -109,11 +112,11 @@ TEST(Ghosts, MirrorVelocityByKindAndFollowTheirOrigin) {
   }
   Walls<2> none;
   none.side[0] = none.side[1] = {Boundary::periodic, Boundary::periodic};
-  make_ghosts(p, 1, none, 0.1);
+  make_ghosts(p, 1, none, std::vector<double>{0.1});
   EXPECT_EQ(p.size(), 1u);  // periodic: no ghosts
   Walls<2> mixed = none;
   mixed.side[0] = {Boundary::periodic, Boundary::reflective};
-  EXPECT_THROW(make_ghosts(p, 1, mixed, 0.1), Error);
+  EXPECT_THROW(make_ghosts(p, 1, mixed, std::vector<double>{0.1}), Error);
 }
 
 TEST(Ghosts, CornerGhostsMirrorAcrossBothWalls) {
@@ -124,11 +127,82 @@ TEST(Ghosts, CornerGhostsMirrorAcrossBothWalls) {
   Walls<2> walls;
   walls.side[0] = {Boundary::reflective, Boundary::reflective};
   walls.side[1] = {Boundary::reflective, Boundary::transmissive};
-  const auto map = make_ghosts(p, 1, walls, 0.1);
+  const auto map = make_ghosts(p, 1, walls, std::vector<double>{0.1});
   ASSERT_EQ(p.size(), 4u);  // across x = 1, across y = 0, and the corner
   EXPECT_EQ(p.x[3], Vec<2>(1.05, -0.02));
   EXPECT_EQ(p.v[3], Vec<2>(-1.0, -2.0));
   EXPECT_EQ(map.origin[2], 0u);
+}
+
+/// Random particles in the unit box whose reaches span a factor 10, the largest ones in a
+/// corner (as a blast's hot centre) and a clump inside, with walls on every face.
+template <int Dim>
+void expect_ghosts_exactly_where_pairs_reach() {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  Particles<Dim> p;
+  const std::size_t n = Dim == 2 ? 600 : 2000;
+  p.resize(n);
+  std::vector<double> reach(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < Dim; ++d) p.x[i][d] = u(rng);
+    reach[i] = p.x[i].norm() < 0.3 ? 0.4 : 0.04 + 0.04 * u(rng);
+    // and a few 0.3 from the high faces, reaching past them farther than the faces' D
+    if ((p.x[i] - Vec<Dim>::Constant(0.7)).norm() < 0.1) reach[i] = 0.35;
+  }
+  Walls<Dim> walls;
+  for (int d = 0; d < Dim; ++d) walls.side[d] = {Boundary::reflective, Boundary::transmissive};
+  const auto map = make_ghosts(p, n, walls, std::span<const double>(reach));
+  std::map<std::pair<std::size_t, int>, int> made;  // (origin, faces crossed) -> count
+  auto code = [](const std::array<std::uint8_t, Dim>& m) {
+    int c = 0;
+    for (int d = 0; d < Dim; ++d) c = 3 * c + (m[d] & 3);
+    return c;
+  };
+  for (std::size_t k = 0; k < map.origin.size(); ++k) ++made[{map.origin[k], code(map.mirror[k])}];
+  // Every image that some real particle i reaches, |x_i - x'_j| < max(reach_i, reach_j),
+  // is a ghost, once.
+  std::size_t needed = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    std::array<std::uint8_t, Dim> m{};
+    while (true) {
+      int d = 0;
+      while (d < Dim && ++m[d] == 3) m[d++] = 0;
+      if (d == Dim) break;
+      const Vec<Dim> image = mirrored<Dim>(p.x[j], m, walls.box);
+      bool reached = false;
+      for (std::size_t i = 0; i < n && !reached; ++i)
+        reached = (p.x[i] - image).norm() < std::max(reach[i], reach[j]);
+      if (!reached) continue;
+      ++needed;
+      ASSERT_EQ((made[{j, code(m)}]), 1) << "particle " << j << " image " << image.transpose();
+    }
+  }
+  EXPECT_GT(needed, n / 4);  // not vacuous
+  // Across a single face: j is mirrored exactly when d_j < max(reach_j, D), D the face's
+  // deepest reach max_i (reach_i - d_i): not by the largest reach anywhere.
+  for (int d = 0; d < Dim; ++d)
+    for (int side = 0; side < 2; ++side) {
+      const double face = side == 0 ? 0.0 : 1.0;
+      double deepest = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        deepest = std::max(deepest, reach[i] - std::abs(p.x[i][d] - face));
+      std::array<std::uint8_t, Dim> m{};
+      m[d] = static_cast<std::uint8_t>(side + 1);
+      for (std::size_t j = 0; j < n; ++j) {
+        const bool expected = std::abs(p.x[j][d] - face) < std::max(reach[j], deepest);
+        EXPECT_EQ(made.count({j, code(m)}), expected ? 1u : 0u)
+            << "particle " << j << " axis " << d << " side " << side;
+      }
+    }
+}
+
+TEST(Ghosts, EveryImageWithinAPairsReachIsMadeOnceAndOnlyNearTheFace2D) {
+  expect_ghosts_exactly_where_pairs_reach<2>();
+}
+
+TEST(Ghosts, EveryImageWithinAPairsReachIsMadeOnceAndOnlyNearTheFace3D) {
+  expect_ghosts_exactly_where_pairs_reach<3>();
 }
 
 }  // namespace

@@ -34,9 +34,10 @@ NeighbourLists build_lists(const CellGrid<Dim>& grid, std::span<const Vec<Dim>> 
       for (std::size_t i = first_particle[t]; i < first_particle[t + 1]; ++i) {
         const std::size_t begin = buffer.size();
         const std::size_t listed = i < real ? n : real;
-        grid.for_each_neighbour(x, x[i], radius[i], [&](std::size_t j, const Vec<Dim>&, double) {
-          if (j < listed) buffer.push_back(static_cast<std::uint32_t>(j));
-        });
+        if (radius[i] > 0)  // else empty (r < 0 holds for no j)
+          grid.for_each_neighbour(x, x[i], radius[i], [&](std::size_t j, const Vec<Dim>&, double) {
+            if (j < listed) buffer.push_back(static_cast<std::uint32_t>(j));
+          });
         std::sort(buffer.begin() + static_cast<long>(begin), buffer.end());
         lists.offset[i + 1] = buffer.size() - begin;
       }

@@ -109,7 +109,7 @@ TYPED_TEST(SmoothingTest, LatticeGivesTheLatticeRootEverywhere) {
   auto x = lattice<Dim>(n);
   const auto domain = periodic_unit_box<Dim>();
   CellGrid<Dim> grid(domain, GridOptions{});
-  grid.build(x, K::Gamma * eta / n, 1);
+  grid.build(x, K::Gamma * eta / n);
   std::vector<double> h(x.size(), 0.0);  // start from the mean-spacing guess
   solve_smoothing_lengths<K>(grid, x, h, x.size(), eta);
   // The lattice root: eta'^nu (1 + e(eta')) = eta^nu with e the lattice density error, by
@@ -138,7 +138,7 @@ TYPED_TEST(SmoothingTest, RandomParticlesSatisfyTheEquationToTolerance) {
   const double eta = default_eta(K::name, Dim);
   CellGrid<Dim> grid(domain, GridOptions{});
   const double spacing = std::pow(1.0 / static_cast<double>(count), 1.0 / Dim);
-  grid.build(x, K::Gamma * eta * spacing, 1);
+  grid.build(x, K::Gamma * eta * spacing);
   std::vector<double> h(x.size(), spacing);  // start from spacing: eta times too small
   SmoothingOptions options;
   const SmoothingStats stats = solve_smoothing_lengths<K>(grid, x, h, x.size(), eta, options);
@@ -166,7 +166,7 @@ TYPED_TEST(SmoothingTest, NewtonConvergesQuadratically) {
   const std::size_t count = x.size();
   const double eta = default_eta(K::name, Dim);
   CellGrid<Dim> grid(periodic_unit_box<Dim>(), GridOptions{});
-  grid.build(x, K::Gamma * eta * std::pow(1.0 / static_cast<double>(count), 1.0 / Dim), 1);
+  grid.build(x, K::Gamma * eta * std::pow(1.0 / static_cast<double>(count), 1.0 / Dim));
   auto iterations = [&](double tolerance) {
     std::vector<double> h(x.size(), 0.0);  // eta times the mean spacing: near the root
     SmoothingOptions options;
@@ -191,7 +191,7 @@ TYPED_TEST(SmoothingTest, StopsAtTheFirstIterateWithinTheRelativeTolerance) {
   const double eta = default_eta(K::name, Dim);
   const double spacing = std::pow(1.0 / static_cast<double>(x.size()), 1.0 / Dim);
   CellGrid<Dim> grid(domain, GridOptions{});
-  grid.build(x, K::Gamma * eta * spacing, 1);
+  grid.build(x, K::Gamma * eta * spacing);
   std::vector<double> h(x.size(), 0.0);
   solve_smoothing_lengths<K>(grid, x, h, x.size(), eta);
   for (double& hi : h) hi *= 1.05;
@@ -230,7 +230,7 @@ TYPED_TEST(SmoothingTest, DensityJumpOf1000ConvergesEverywhere) {
     Domain<1> domain{Vec<1>(1.0), {true}};
     const double eta = default_eta(K::name, 1);
     CellGrid<1> grid(domain, GridOptions{});
-    grid.build(x, K::Gamma * eta * 1e-4, 1);
+    grid.build(x, K::Gamma * eta * 1e-4);
     std::vector<double> h(x.size(), 0.0);
     const SmoothingOptions options;
     solve_smoothing_lengths<K>(grid, x, h, x.size(), eta, options);
@@ -247,13 +247,13 @@ TEST(Smoothing, TooFewParticlesIsANumericalFailure) {
   std::vector<Vec<2>> x = {Vec<2>(0.1, 0.1), Vec<2>(0.6, 0.3), Vec<2>(0.4, 0.8)};
   Domain<2> domain{Vec<2>::Ones(), {true, true}};
   CellGrid<2> grid(domain, GridOptions{});
-  grid.build(x, 0.1, 1);
+  grid.build(x, 0.1);
   std::vector<double> h(3, 0.1);
   EXPECT_THROW(solve_smoothing_lengths<CubicSpline<2>>(grid, x, h, 3, 1.4), NumericalFailure);
   // Open box: three particles give at most 3 C w(0) / Gamma^2 = 1.73 < 1.4^2 (no root).
   Domain<2> open{Vec<2>::Ones(), {false, false}};
   CellGrid<2> open_grid(open, GridOptions{});
-  open_grid.build(x, 0.1, 1);
+  open_grid.build(x, 0.1);
   EXPECT_THROW(solve_smoothing_lengths<CubicSpline<2>>(open_grid, x, h, 3, 1.4), NumericalFailure);
 }
 
