@@ -3,6 +3,7 @@
 // implementations (the case loader, the sweep, results and reports): each method's family,
 // description, the sweep axes it uses and the equations it solves. The families that own them
 // are listed in families.hpp.
+#include <array>
 #include <span>
 #include <string_view>
 
@@ -25,6 +26,8 @@ struct MethodInfo {
   Equations equations = Equations::euler;
   /// Starts from particles, so that an IC file's can seed it (initial.type = file, --ic).
   bool particles = false;
+  /// The Courant number a sweep takes when it gives none, in 1D, 2D and 3D.
+  std::array<double, 3> cfl{0.8, 0.8, 0.8};
 };
 
 /// Every method of every family, in the families' order, then those added by add_method.

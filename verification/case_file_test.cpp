@@ -27,7 +27,7 @@ TEST(CaseFile, ValidCaseResolvesDefaults) {
   EXPECT_DOUBLE_EQ(ic.right.rho, 0.125);
   EXPECT_EQ(c.compare.fields, (std::vector<Field>{Field::rho, Field::u, Field::p}));
   EXPECT_EQ(c.sweep.riemann, (std::vector<std::string>{"hllc"}));
-  EXPECT_EQ(c.sweep.cfl, (std::vector<double>{0.8}));
+  EXPECT_TRUE(c.sweep.cfl.empty());  // not given: each method's default (sweep_test)
   EXPECT_DOUBLE_EQ(c.compare.region[1], 1.0);
   // --show lists every resolved key, defaults included, and the key table.
   const std::string shown = show_case(c);

@@ -79,9 +79,10 @@ VerifyOutcome score_snapshots(const Case& c, const std::vector<std::filesystem::
   if (!known) add_method({label, "score", "snapshots scored as they are (verify score)", {}});
   options.overrides.axes.method = {label};
   options.overrides.axes.resolution = resolutions;
-  options.overrides.axes.cfl = {c.sweep.cfl.front()};  // one point per snapshot
-  options.fresh = true;                                // the files may have changed since
-  options.snapshots = false;                           // they are the user's, where they are
+  if (!c.sweep.cfl.empty())
+    options.overrides.axes.cfl = {c.sweep.cfl.front()};  // one point per snapshot
+  options.fresh = true;                                  // the files may have changed since
+  options.snapshots = false;                             // they are the user's, where they are
   const Scheme read = [&](const RunConfig& config) {
     if (config.choice.method != label) return run_method(config);  // a converged reference
     RunResult r;

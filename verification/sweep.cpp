@@ -148,6 +148,9 @@ std::vector<SweepPoint> expand(const Case& c, const SweepOverrides& overrides) {
     const std::vector<std::string> solvers = r.riemann ? a.riemann : std::vector{defaults.riemann};
     const std::vector<std::string> limiters = r.limiter ? a.limiter : std::vector{defaults.limiter};
     const auto options = c.options.find(method_info(m).family);
+    // No cfl given: the method's own default for the dimension.
+    const std::vector<double> cfls =
+        a.cfl.empty() ? std::vector{method_info(m).cfl[c.scene.dimension - 1]} : a.cfl;
     for (const auto& k : kernel_axis) {
       // Neither eta nor neighbours given: each kernel's own default (a lattice density error
       // below 1e-3).
@@ -160,7 +163,7 @@ std::vector<SweepPoint> expand(const Case& c, const SweepOverrides& overrides) {
       for (double eta : etas)
         for (auto rs : solvers)
           for (auto lim : limiters)
-            for (double cfl : a.cfl)
+            for (double cfl : cfls)
               for (int n : a.resolution) {
                 MethodChoice ch{m, rs, lim, k, eta, n, cfl, {}};
                 if (options != c.options.end()) ch.options = options->second;

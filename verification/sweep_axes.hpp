@@ -37,7 +37,6 @@ struct SweepAxes {
       k.set_default(kernel, std::vector<std::string>{"cubic-spline"});
       k.set_default(riemann, std::vector<std::string>{"hllc"});
       k.set_default(limiter, std::vector<std::string>{"vanleer"});
-      k.set_default(cfl, std::vector<double>{0.8});
     }
     // An IC file's particles fix the resolution (ic::equivalent_resolution).
     const Snapshot* file = k.scene().particles.get();
@@ -72,7 +71,8 @@ struct SweepAxes {
     k.choices(riemann, riemann::solver_names(),
               {"riemann", "Riemann solvers", {}, false, as, "riemann solver"});
     k.choices(limiter, reconstruction::limiter_names(), {"limiter", "limiters", {}, false, as});
-    k.list(cfl, {"cfl", "Courant numbers", range::in_left_open(0, 1), false, as});
+    k.list(cfl, {"cfl", "Courant numbers", range::in_left_open(0, 1), false,
+                 overrides ? as : "<the method's default: 0.8, MFV in 3D 0.5>"});
     for (const auto& [axis, used, given] : {std::tuple{"kernel", uses.kernel, !kernel.empty()},
                                             {"eta", uses.kernel, !eta.empty()},
                                             {"neighbours", uses.kernel, !neighbours.empty()},

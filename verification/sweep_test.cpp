@@ -59,6 +59,34 @@ TEST(Sweep, OverridesAndQuick) {
   EXPECT_THROW(parse_axis_option(o.axes, "--resolutions", "12x"), Error);
 }
 
+TEST(Sweep, AGivenCflIsKeptAndNoneGivenIsEachMethodsDefaultForTheDimension) {
+  Case c = sample_case();
+  c.sweep.method = {"grid-muscl", "sph", "mfm", "mfv"};
+  c.sweep.resolution = {16};
+  c.sweep.kernel = {"cubic-spline"};
+  c.sweep.eta = {};
+  c.sweep.riemann = {"hllc"};
+  c.sweep.limiter = {"vanleer"};
+  EXPECT_TRUE(c.sweep.cfl.empty());  // valid.toml gives none
+  auto cfl_of = [&](const std::string& method) {
+    std::set<double> cfls;
+    for (const auto& p : expand(c))
+      if (p.choice.method == method) cfls.insert(p.choice.cfl);
+    return cfls;
+  };
+  for (int dim : {1, 2, 3}) {
+    c.scene.dimension = dim;
+    SCOPED_TRACE("dimension " + std::to_string(dim));
+    for (const std::string m : {"grid-muscl", "sph", "mfm"})
+      EXPECT_EQ(cfl_of(m), (std::set<double>{0.8})) << m;
+    // MFV's round-off grows at 0.7 on a 3D glass at rest (cases/uniform-3d.toml).
+    EXPECT_EQ(cfl_of("mfv"), (std::set<double>{dim == 3 ? 0.5 : 0.8}));
+  }
+  c.sweep.cfl = {0.3, 0.9};
+  EXPECT_EQ(cfl_of("mfv"), (std::set<double>{0.3, 0.9}));
+  EXPECT_EQ(cfl_of("mfm"), (std::set<double>{0.3, 0.9}));
+}
+
 TEST(Sweep, MethodTablesReplaceTheGeneralAxesForTheirMethod) {
   Case c = sample_case();
   c.sweep.method = {"grid-godunov", "sph"};

@@ -15,9 +15,16 @@ struct Family {
   static constexpr std::string_view description =
       "meshless finite volume and finite mass (Hopkins 2015)";
   static constexpr Axes axes{.kernel = true, .riemann = true, .limiter = true};
+  // MFV's 3D default: on a 3D glass at rest (uniform-3d) its round-off grows to O(1) at
+  // CFL 0.8 and starts growing at 0.7; 0.4-0.6 stay at round-off (docs/3d-2026-12-24.md).
   static constexpr std::array<MethodInfo, 2> methods{
-      {{"mfv", name, "meshless finite volume: mass flows through the faces", axes, Equations::euler,
-        true},
+      {{"mfv",
+        name,
+        "meshless finite volume: mass flows through the faces",
+        axes,
+        Equations::euler,
+        true,
+        {0.8, 0.8, 0.5}},
        {"mfm", name, "meshless finite mass: the faces move with the contact", axes,
         Equations::euler, true}}};
   /// Peak memory per particle in 1D, 2D, 3D at the default eta (MFM, cubic spline; see sph).
