@@ -65,10 +65,12 @@ void mirror_fields(F& fields, std::size_t g, int d, bool reflect) {
 
 /// Drops any previous ghosts (particles at and beyond `real_count`) and appends the ghosts
 /// that a pair within max(reach_i, reach_j) can need, reach_i given for every real particle
-/// (a ghost has its origin's). The image of j across a face lies at least d_i + d_j from a
-/// real particle i (d the distances to the face), so j is mirrored across a face only when
-/// d_j < max(reach_j, D), D = max_i (reach_i - d_i) over the real particles: a thin layer where
-/// the supports near the face are small, however large they are elsewhere. Ghosts of ghosts
+/// (a ghost has its origin's). With s the signed distance to the face (positive inside the
+/// box), the image of j lies at least |s_i + s_j| from a real particle i, so j is mirrored
+/// across a face only when |s_j| < max(reach_j - min(0, s_min), D), D = max_i (reach_i - s_i)
+/// and s_min = min_i s_i over the real particles (a particle that drifted past a face counts
+/// as nearer): a thin layer where the supports near the face are small, however large they
+/// are elsewhere. A particle beyond a face by more than that keeps no ghost. Ghosts of ghosts
 /// (an earlier axis's) fill the corners by the same rule. Throws Error when a periodic side
 /// faces a wall.
 template <int Dim, FieldBlock F>
@@ -89,12 +91,16 @@ GhostMap<Dim> make_ghosts(Particles<Dim, F>& p, std::size_t real_count, const Wa
     for (int s = 0; s < 2; ++s) {
       const double face = s == 0 ? 0.0 : walls.box[d];
       const bool reflect = walls.side[d][s] == Boundary::reflective;
-      double deepest = 0;  // D of the face
-      for (std::size_t i = 0; i < real_count; ++i)
-        deepest = std::max(deepest, reach[i] - std::abs(p.x[i][d] - face));
+      auto inside = [&](std::size_t i) { return s == 0 ? p.x[i][d] : walls.box[d] - p.x[i][d]; };
+      double deepest = 0, nearest = 0;  // D and min(0, s_min) of the face
+      for (std::size_t i = 0; i < real_count; ++i) {
+        deepest = std::max(deepest, reach[i] - inside(i));
+        nearest = std::min(nearest, inside(i));
+      }
       for (std::size_t i = 0; i < existing; ++i) {
         const std::size_t from = i < real_count ? i : map.origin[i - real_count];
-        if (std::abs(p.x[i][d] - face) >= std::max(reach[from], deepest) + margin) continue;
+        const double needed = std::max(reach[from] - nearest, deepest);
+        if (std::abs(inside(i)) >= needed + margin) continue;
         const std::size_t g = p.size();
         p.resize(g + 1);
         p.copy(g, i);

@@ -147,8 +147,18 @@ void expect_ghosts_exactly_where_pairs_reach() {
   for (std::size_t i = 0; i < n; ++i) {
     for (int d = 0; d < Dim; ++d) p.x[i][d] = u(rng);
     reach[i] = p.x[i].norm() < 0.3 ? 0.4 : 0.04 + 0.04 * u(rng);
-    // and a few 0.3 from the high faces, reaching past them farther than the faces' D
-    if ((p.x[i] - Vec<Dim>::Constant(0.7)).norm() < 0.1) reach[i] = 0.35;
+    // and a few 0.3 from the high y (and z) faces, reaching past them farther than the
+    // faces' D
+    Vec<Dim> clump = Vec<Dim>::Constant(0.7);
+    clump[0] = 0.5;
+    if ((p.x[i] - clump).norm() < 0.1) reach[i] = 0.35;
+  }
+  // Three small ones that drifted past the high x face (an image lies closer to them than
+  // d_i + d_j: the face's layer deepens by their distance).
+  for (std::size_t i = 0; i < 3; ++i) {
+    p.x[i] = Vec<Dim>::Constant(0.5);
+    p.x[i][0] = 1 + 0.01 * static_cast<double>(i + 1);
+    reach[i] = 0.04;
   }
   Walls<Dim> walls;
   for (int d = 0; d < Dim; ++d) walls.side[d] = {Boundary::reflective, Boundary::transmissive};
@@ -179,18 +189,21 @@ void expect_ghosts_exactly_where_pairs_reach() {
     }
   }
   EXPECT_GT(needed, n / 4);  // not vacuous
-  // Across a single face: j is mirrored exactly when d_j < max(reach_j, D), D the face's
-  // deepest reach max_i (reach_i - d_i): not by the largest reach anywhere.
+  // Across a single face: j is mirrored exactly when |s_j| < max(reach_j - min(0, s_min), D),
+  // s the signed distance inside, D the face's deepest reach max_i (reach_i - s_i): not by
+  // the largest reach anywhere.
   for (int d = 0; d < Dim; ++d)
     for (int side = 0; side < 2; ++side) {
-      const double face = side == 0 ? 0.0 : 1.0;
-      double deepest = 0;
-      for (std::size_t i = 0; i < n; ++i)
-        deepest = std::max(deepest, reach[i] - std::abs(p.x[i][d] - face));
+      auto inside = [&](std::size_t i) { return side == 0 ? p.x[i][d] : 1.0 - p.x[i][d]; };
+      double deepest = 0, nearest = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        deepest = std::max(deepest, reach[i] - inside(i));
+        nearest = std::min(nearest, inside(i));
+      }
       std::array<std::uint8_t, Dim> m{};
       m[d] = static_cast<std::uint8_t>(side + 1);
       for (std::size_t j = 0; j < n; ++j) {
-        const bool expected = std::abs(p.x[j][d] - face) < std::max(reach[j], deepest);
+        const bool expected = std::abs(inside(j)) < std::max(reach[j] - nearest, deepest);
         EXPECT_EQ(made.count({j, code(m)}), expected ? 1u : 0u)
             << "particle " << j << " axis " << d << " side " << side;
       }
