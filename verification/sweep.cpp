@@ -147,10 +147,11 @@ std::vector<SweepPoint> expand(const Case& c, const SweepOverrides& overrides) {
     const std::vector<std::string> kernel_axis = r.kernel ? a.kernel : std::vector{defaults.kernel};
     const std::vector<std::string> solvers = r.riemann ? a.riemann : std::vector{defaults.riemann};
     const std::vector<std::string> limiters = r.limiter ? a.limiter : std::vector{defaults.limiter};
-    const auto options = c.options.find(method_info(m).family);
+    const MethodInfo& info = method_info(m);
+    const auto options = c.options.find(info.family);
     // No cfl given: the method's own default for the dimension.
     const std::vector<double> cfls =
-        a.cfl.empty() ? std::vector{method_info(m).cfl[c.scene.dimension - 1]} : a.cfl;
+        a.cfl.empty() ? std::vector{info.cfl[c.scene.dimension - 1]} : a.cfl;
     for (const auto& k : kernel_axis) {
       // Neither eta nor neighbours given: each kernel's own default (a lattice density error
       // below 1e-3).

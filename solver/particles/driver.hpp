@@ -509,7 +509,7 @@ requires(K::dimension == Dim) class Driver {
   /// for memory locality), solves the smoothing lengths over the grid, copies them to the
   /// ghosts and lists every pair within max(R_i, R_j), R = (1 + skin) H. The cells are as
   /// wide as the median support, not the largest: in Sedov's hot centre the supports grow
-  /// four-fold, and cells sized by them made every particle test a tenth of the domain.
+  /// four-fold, and cells sized by them made every particle test a fifth of the domain.
   void search(P& p) {
     p.resize(real_);
     const double fallback = initial_support(p);  // where h is not set yet
@@ -524,6 +524,7 @@ requires(K::dimension == Dim) class Driver {
     // Ghosts for every pair within the supports grown by a quarter and the skin; when some
     // solved support outgrows them, again from the solved ones.
     std::vector<double> ghost_reach(real_);
+    // (after the re-sort: support(i) reads the particles in their new order)
     for (std::size_t i = 0; i < real_; ++i) ghost_reach[i] = (1.25 + skin_) * support(i);
     for (int attempt = 0;; ++attempt) {
       if (has_walls_) ghosts_ = make_ghosts(p, real_, walls_, std::span<const double>(ghost_reach));

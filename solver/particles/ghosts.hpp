@@ -80,7 +80,7 @@ GhostMap<Dim> make_ghosts(Particles<Dim, F>& p, std::size_t real_count, const Wa
   map.real_count = real_count;
   p.resize(real_count);
   if (reach.size() != real_count) throw Error("ghosts: one reach per real particle is needed");
-  // Rounding margin on the distance bound d_i + d_j (positions of order the box).
+  // Rounding margin on the distance bound |s_i + s_j| (positions of order the box).
   const double margin = 1e-9 * (1 + walls.box.maxCoeff());
   for (int d = 0; d < Dim; ++d) {
     if ((walls.side[d][0] == Boundary::periodic) != (walls.side[d][1] == Boundary::periodic))
